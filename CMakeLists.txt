@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(cadmus VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings are errors on the project's own code only; third-party headers
+# come in as SYSTEM includes and never break the build.
+add_library(cadmus_warnings INTERFACE)
+target_compile_options(cadmus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+
+# The independent reference scripts need Debian's python3 with scipy, not
+# whatever python3 happens to be first on PATH.
+set(CADMUS_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with numpy and scipy")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(apps/cadmus)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+
+option(CADMUS_BUILD_BENCH "Build the benchmarks" ON)
+if(CADMUS_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

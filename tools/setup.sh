@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs the Debian packages Cadmus needs to build, test and benchmark.
+# Idempotent: asks dpkg first and calls apt-get only for what is missing, so a
+# second run costs a fraction of a second and needs no network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake make pkg-config   # toolchain
+  libgtest-dev libgmock-dev googletest    # tests
+  libbenchmark-dev                        # bench/
+  libeigen3-dev                           # matrix exponential for ZOH
+  libboost-dev                            # Boost.Odeint, benchmark peer only
+  libcli11-dev libfmt-dev                 # command line, formatting
+  python3 python3-numpy python3-scipy     # independent references in tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "setup: installing missing packages: ${missing[*]}"
+if [[ $(id -u) -ne 0 ]]; then
+  if command -v sudo >/dev/null; then
+    SUDO=sudo
+  else
+    echo "setup: not root and no sudo; install these as root: ${missing[*]}" >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
