@@ -25,7 +25,7 @@ test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 bench: build
-	@bench/run_steppers.sh $(BUILD)
+	@bench/run_steppers.sh $(BUILD)/bench/cadmus_bench $(BUILD)/bench/steppers.json
 
 clean:
 	rm -rf $(BUILD)

@@ -54,8 +54,9 @@ struct CncAxesRhs {
   static constexpr double lead_m_per_rad = screw_lead_m / (2 * std::numbers::pi);
 
   // Backlash width D and contact stiffness k are NOT from the source (SPEC:
-  // "not given: choose, document"). These are benchmark choices that give a
-  // realistic order of magnitude, not validated parameters of the machine.
+  // "not given: choose, document"). These are benchmark choices, not
+  // validated parameters of the machine; with them the contact mode is about
+  // 280 rad/s, well inside RK4's stability limit at h = 1 ms.
   static constexpr double backlash_m = 20e-6;
   static constexpr double contact_stiffness_n_per_m = 1e7;
 

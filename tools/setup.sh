@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev                           # matrix exponential for ZOH
   libboost-dev                            # Boost.Odeint, benchmark peer only
   libcli11-dev libfmt-dev                 # command line, formatting
+  libyaml-cpp-dev                         # plant and scenario files, with line marks
   python3 python3-numpy python3-scipy     # independent references in tests
 )
 
