@@ -13,6 +13,11 @@ endif()
 # come in as SYSTEM includes and never break the build.
 add_library(cadmus_warnings INTERFACE)
 target_compile_options(cadmus_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++ on ordinary std::string
+# concatenation (GCC bug 105329): a false positive that is not ours to fix.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cadmus_warnings INTERFACE -Wno-restrict)
+endif()
 
 # The independent reference scripts need Debian's python3 with scipy, not
 # whatever python3 happens to be first on PATH.
@@ -21,6 +26,7 @@ set(CADMUS_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with numpy and scipy"
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/cadmus)

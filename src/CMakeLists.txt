@@ -2,11 +2,25 @@
 # Model-library sources (those parts that are not header-only) are globbed so
 # that each model can be added as one file.
 file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
-add_library(cadmus_core
+# Shared, because compiled plants link against it too: a plant's equations may
+# call the model library (discretisation, difference equations, file sources).
+add_library(cadmus_core SHARED
   solve/transfer_function.cpp
   solve/discretise.cpp
   solve/difference_equation.cpp
   ${model_sources}
+  plant/plant.cpp
+  plantdef/diagnostics.cpp
+  plantdef/names.cpp
+  plantdef/value_types.cpp
+  plantdef/parse_plant.cpp
+  plantdef/validate_plant.cpp
+  plantdef/generate_plant.cpp
+  plantdef/build_plant.cpp
 )
 target_include_directories(cadmus_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cadmus_core PRIVATE cadmus_warnings Eigen3::Eigen)
+target_link_libraries(cadmus_core PRIVATE cadmus_warnings Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS})
+# Generated plants are compiled against the public headers where they are.
+target_compile_definitions(cadmus_core PRIVATE CADMUS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"
+  CADMUS_LIBRARY_DIR="$<TARGET_FILE_DIR:cadmus_core>")
+target_include_directories(cadmus_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -21,6 +21,10 @@ cadmus_test(test_transfer_function unit unit/test_transfer_function.cpp)
 cadmus_test(test_discretise unit unit/test_discretise.cpp)
 cadmus_test(test_difference_equation unit unit/test_difference_equation.cpp)
 
+# Plant definitions: these tests reach into the library's internal headers.
+cadmus_test(test_plant_corpus unit unit/plantdef/test_plant_corpus.cpp)
+target_include_directories(test_plant_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # Model-library tests: every tests/unit/model/test_<name>.cpp is its own binary.
 file(GLOB model_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp)
 foreach(source ${model_tests})

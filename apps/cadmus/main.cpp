@@ -6,6 +6,8 @@
 
 #include "cadmus/error.hpp"
 #include "demo_spindle.hpp"
+#include "generate_cutting_forces.hpp"
+#include "plant_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Cadmus: hardware-in-the-loop simulation of the machine a controller drives"};
@@ -23,9 +25,41 @@ int main(int argc, char** argv) {
   spindle_cmd->add_option("--print-every", spindle.print_every_s, "table row interval [s]")
       ->capture_default_str();
 
+  cadmus::app::CuttingForcesOptions cutting;
+  auto* cutting_cmd = app.add_subcommand(
+      "cutting-forces", "write the milling cutting-force files of SPEC section 6 (float32)");
+  cutting_cmd->add_option("--load", cutting.load, "light (1 kN), medium (2.5 kN), heavy (4 kN)")
+      ->check(CLI::IsMember({"light", "medium", "heavy"}))
+      ->capture_default_str();
+  cutting_cmd->add_option("--duration", cutting.duration_s, "record length [s]")
+      ->capture_default_str();
+  cutting_cmd->add_option("--step", cutting.step_s, "sample period [s]")->capture_default_str();
+  cutting_cmd->add_option("--out-dir", cutting.out_dir, "folder for the .dat files (created)")
+      ->required();
+  cutting_cmd->add_option("--name", cutting.name, "file prefix (default: the load's name)");
+
+  std::string plant_file;
+  auto* check_cmd = app.add_subcommand("check", "check a plant file; list every problem");
+  check_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
+  auto* build_cmd = app.add_subcommand("build", "compile a plant file (cached by content)");
+  build_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
+  cadmus::app::OfflineRunOptions run;
+  bool offline = false;
+  auto* run_cmd = app.add_subcommand("run", "run a plant");
+  run_cmd->add_option("FILE", run.file, "plant.yaml")->required();
+  run_cmd->add_flag("--offline", offline, "as fast as possible, inputs held as set")->required();
+  run_cmd->add_option("--duration", run.duration_s, "simulated time [s]")->required();
+  run_cmd->add_option("--set", run.sets, "name=value or name[i]=value, before the first step");
+  run_cmd->add_option("--record", run.record_csv, "write every step to this CSV file");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (spindle_cmd->parsed()) return cadmus::app::run_spindle_demo(spindle);
+    if (cutting_cmd->parsed()) return cadmus::app::run_cutting_forces(cutting);
+    if (check_cmd->parsed()) return cadmus::app::check_command(plant_file);
+    if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
+    if (run_cmd->parsed()) return cadmus::app::run_offline_command(run);
   } catch (const std::exception& e) {
     fmt::print(stderr, "cadmus: error: {}\n", e.what());
     return 1;

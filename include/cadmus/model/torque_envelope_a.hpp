@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cadmus/error.hpp"
+#include "cadmus/model/torque_saturation.hpp"
 
 namespace cadmus::model {
 
@@ -40,8 +41,7 @@ class TorqueEnvelopeA {
 
   // The command limited to the envelope, symmetric in sign (eq. 3.23 as SPEC corrects it).
   [[nodiscard]] double output_torque_nm(double command_nm, double speed_rad_s) const noexcept {
-    const double limit = max_torque_nm(speed_rad_s);
-    return std::abs(command_nm) >= limit ? std::copysign(limit, command_nm) : command_nm;
+    return saturate_torque_nm(command_nm, max_torque_nm(speed_rad_s));
   }
 
   [[nodiscard]] double rated_power_w() const noexcept {

@@ -1,0 +1,94 @@
+// A loaded plant: the interface the rest of Cadmus (executive, links,
+// recorder) uses, whatever plant.yaml it came from. Names are resolved to
+// handles once, before a run; a handle reads and writes the plant's storage
+// directly, so nothing is looked up by name per step.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "cadmus/plant/plant_abi.h"
+
+namespace cadmus::plant {
+
+enum class Kind { state, input, disturbance, parameter, constant, variable, output };
+enum class Type { f32, f64, i8, i16, i32, i64, u8, u16, u32, u64 };
+
+std::string_view to_string(Kind kind) noexcept;
+std::string_view to_string(Type type) noexcept;
+
+struct VariableInfo {
+  std::string name;
+  std::string unit;
+  Kind kind;
+  Type type;
+  std::size_t length;  // 1 for a scalar
+  double min;          // an input's allowed range; -inf/+inf otherwise
+  double max;
+};
+
+// One element of one variable, read and written as a double.
+class Handle {
+ public:
+  Handle() = default;
+  [[nodiscard]] double get() const noexcept;
+  void set(double value) noexcept;  // converted to the variable's type
+  [[nodiscard]] bool valid() const noexcept { return address_ != nullptr; }
+
+ private:
+  friend class Plant;
+  Handle(void* address, Type type) : address_(address), type_(type) {}
+  void* address_ = nullptr;
+  Type type_ = Type::f64;
+};
+
+class Plant {
+ public:
+  // Loads a shared object built by `cadmus build`. Throws cadmus::Error
+  // naming the file when it cannot be opened or is not a Cadmus plant.
+  static Plant load(const std::filesystem::path& shared_object);
+
+  Plant(Plant&&) noexcept;
+  Plant& operator=(Plant&&) noexcept;
+  ~Plant();
+
+  [[nodiscard]] std::string_view name() const noexcept;
+  [[nodiscard]] std::string_view description() const noexcept;
+  [[nodiscard]] std::string_view solver() const noexcept;
+  [[nodiscard]] double sample_time_s() const noexcept;
+  [[nodiscard]] int substeps() const noexcept;
+  [[nodiscard]] const std::vector<VariableInfo>& variables() const noexcept;
+
+  // Index into variables(), or throws cadmus::Error naming the unknown name.
+  [[nodiscard]] std::size_t index_of(std::string_view name) const;
+  // Throws cadmus::Error for an unknown name or an element beyond the length.
+  [[nodiscard]] Handle handle(std::string_view name, std::size_t element = 0) const;
+  [[nodiscard]] Handle handle(std::size_t variable, std::size_t element = 0) const;
+
+  // One sampling period; returns -1 or the index of the first non-finite state.
+  std::int32_t step() noexcept;
+  // One sampling period; throws cadmus::Error naming the first state that is
+  // not finite, the time, and the last finite values of all states.
+  void step_checked();
+  void reset() noexcept;
+
+  [[nodiscard]] std::int64_t step_index() const noexcept;
+  [[nodiscard]] double time_s() const noexcept;  // step_index x sample time
+
+ private:
+  struct Library;
+  Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance);
+  [[nodiscard]] std::string non_finite_report(std::int32_t state) const;
+
+  std::unique_ptr<Library> library_;
+  const cadmus_plant_abi* abi_ = nullptr;
+  void* instance_ = nullptr;
+  std::vector<VariableInfo> variables_;
+  std::vector<std::size_t> state_variables_;  // indices of states in variables_
+};
+
+}  // namespace cadmus::plant

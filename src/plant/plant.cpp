@@ -1,0 +1,187 @@
+// Loading a compiled plant through dlopen, and the handles that read and
+// write its storage directly.
+#include "cadmus/plant/plant.hpp"
+
+#include <dlfcn.h>
+
+#include <utility>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "cadmus/error.hpp"
+
+namespace cadmus::plant {
+
+std::string_view to_string(Kind kind) noexcept {
+  switch (kind) {
+    case Kind::state: return "state";
+    case Kind::input: return "input";
+    case Kind::disturbance: return "disturbance";
+    case Kind::parameter: return "parameter";
+    case Kind::constant: return "constant";
+    case Kind::variable: return "variable";
+    case Kind::output: return "output";
+  }
+  return "?";
+}
+
+std::string_view to_string(Type type) noexcept {
+  constexpr std::string_view names[] = {"float", "double", "int8",  "int16",  "int32",
+                                        "int64", "uint8",  "uint16", "uint32", "uint64"};
+  return names[static_cast<int>(type)];
+}
+
+double Handle::get() const noexcept {
+  switch (type_) {
+    case Type::f32: return *static_cast<const float*>(address_);
+    case Type::f64: return *static_cast<const double*>(address_);
+    case Type::i8: return *static_cast<const std::int8_t*>(address_);
+    case Type::i16: return *static_cast<const std::int16_t*>(address_);
+    case Type::i32: return *static_cast<const std::int32_t*>(address_);
+    case Type::i64: return static_cast<double>(*static_cast<const std::int64_t*>(address_));
+    case Type::u8: return *static_cast<const std::uint8_t*>(address_);
+    case Type::u16: return *static_cast<const std::uint16_t*>(address_);
+    case Type::u32: return *static_cast<const std::uint32_t*>(address_);
+    case Type::u64: return static_cast<double>(*static_cast<const std::uint64_t*>(address_));
+  }
+  return 0.0;
+}
+
+void Handle::set(double v) noexcept {
+  switch (type_) {
+    case Type::f32: *static_cast<float*>(address_) = static_cast<float>(v); return;
+    case Type::f64: *static_cast<double*>(address_) = v; return;
+    case Type::i8: *static_cast<std::int8_t*>(address_) = static_cast<std::int8_t>(v); return;
+    case Type::i16: *static_cast<std::int16_t*>(address_) = static_cast<std::int16_t>(v); return;
+    case Type::i32: *static_cast<std::int32_t*>(address_) = static_cast<std::int32_t>(v); return;
+    case Type::i64: *static_cast<std::int64_t*>(address_) = static_cast<std::int64_t>(v); return;
+    case Type::u8: *static_cast<std::uint8_t*>(address_) = static_cast<std::uint8_t>(v); return;
+    case Type::u16: *static_cast<std::uint16_t*>(address_) = static_cast<std::uint16_t>(v); return;
+    case Type::u32: *static_cast<std::uint32_t*>(address_) = static_cast<std::uint32_t>(v); return;
+    case Type::u64: *static_cast<std::uint64_t*>(address_) = static_cast<std::uint64_t>(v); return;
+  }
+}
+
+struct Plant::Library {
+  void* handle = nullptr;
+  ~Library() {
+    if (handle) dlclose(handle);
+  }
+};
+
+Plant Plant::load(const std::filesystem::path& shared_object) {
+  auto library = std::make_unique<Library>();
+  library->handle = dlopen(shared_object.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!library->handle) {
+    throw Error(ErrorCode::invalid_argument,
+                "cannot load plant " + shared_object.string() + ": " + dlerror());
+  }
+  auto entry = reinterpret_cast<cadmus_plant_entry_fn>(dlsym(library->handle, CADMUS_PLANT_ENTRY));
+  if (!entry) {
+    throw Error(ErrorCode::invalid_argument,
+                shared_object.string() + " is not a Cadmus plant (no " CADMUS_PLANT_ENTRY ")");
+  }
+  const cadmus_plant_abi* abi = entry();
+  if (!abi || abi->abi_version != CADMUS_PLANT_ABI_VERSION) {
+    throw Error(ErrorCode::invalid_argument,
+                shared_object.string() + " was built for another plant interface version; "
+                                         "rebuild it with this cadmus");
+  }
+  void* instance = abi->create();
+  return Plant(std::move(library), abi, instance);
+}
+
+Plant::Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance)
+    : library_(std::move(library)), abi_(abi), instance_(instance) {
+  for (std::uint32_t i = 0; i < abi->variable_count; ++i) {
+    const auto& v = abi->variables[i];
+    variables_.push_back({v.name, v.unit, static_cast<Kind>(v.kind), static_cast<Type>(v.type),
+                          v.length, v.min, v.max});
+    if (variables_.back().kind == Kind::state) state_variables_.push_back(i);
+  }
+}
+
+Plant::Plant(Plant&& other) noexcept { *this = std::move(other); }
+
+Plant& Plant::operator=(Plant&& other) noexcept {
+  if (this != &other) {
+    if (abi_ && instance_) abi_->destroy(instance_);
+    library_ = std::move(other.library_);
+    abi_ = std::exchange(other.abi_, nullptr);
+    instance_ = std::exchange(other.instance_, nullptr);
+    variables_ = std::move(other.variables_);
+    state_variables_ = std::move(other.state_variables_);
+  }
+  return *this;
+}
+
+Plant::~Plant() {
+  if (abi_ && instance_) abi_->destroy(instance_);
+}
+
+std::string_view Plant::name() const noexcept { return abi_->name; }
+std::string_view Plant::description() const noexcept { return abi_->description; }
+std::string_view Plant::solver() const noexcept { return abi_->solver; }
+double Plant::sample_time_s() const noexcept { return abi_->sample_time_s; }
+int Plant::substeps() const noexcept { return static_cast<int>(abi_->substeps); }
+const std::vector<VariableInfo>& Plant::variables() const noexcept { return variables_; }
+
+std::size_t Plant::index_of(std::string_view name) const {
+  for (std::size_t i = 0; i < variables_.size(); ++i) {
+    if (variables_[i].name == name) return i;
+  }
+  throw Error(ErrorCode::invalid_argument,
+              "plant '" + std::string(abi_->name) + "' has no variable '" + std::string(name) + "'");
+}
+
+Handle Plant::handle(std::string_view name, std::size_t element) const {
+  return handle(index_of(name), element);
+}
+
+Handle Plant::handle(std::size_t variable, std::size_t element) const {
+  const auto& info = variables_.at(variable);
+  if (element >= info.length) {
+    throw Error(ErrorCode::invalid_argument, "'" + info.name + "' has " +
+                                                 std::to_string(info.length) +
+                                                 " elements; element " + std::to_string(element) +
+                                                 " does not exist");
+  }
+  auto* base = static_cast<unsigned char*>(abi_->address(instance_, static_cast<std::uint32_t>(variable)));
+  constexpr std::size_t sizes[] = {4, 8, 1, 2, 4, 8, 1, 2, 4, 8};
+  return Handle(base + element * sizes[static_cast<int>(info.type)], info.type);
+}
+
+std::int32_t Plant::step() noexcept { return abi_->step(instance_); }
+
+void Plant::step_checked() {
+  const std::int32_t bad = step();
+  if (bad >= 0) throw Error(ErrorCode::invalid_argument, non_finite_report(bad));
+}
+
+std::string Plant::non_finite_report(std::int32_t state) const {
+  const auto& info = variables_[state_variables_[static_cast<std::size_t>(state)]];
+  const double value = handle(state_variables_[static_cast<std::size_t>(state)]).get();
+  char head[256];
+  std::snprintf(head, sizeof head, "state '%s' became %g at t = %.9g s (step %lld); ",
+                info.name.c_str(), value, time_s(), static_cast<long long>(step_index()));
+  std::string report = head;
+  report += "last finite values:";
+  const double* previous = abi_->previous_states(instance_);
+  for (std::size_t i = 0; i < state_variables_.size(); ++i) {
+    char item[160];
+    std::snprintf(item, sizeof item, "%s %s = %.17g", i ? "," : "",
+                  variables_[state_variables_[i]].name.c_str(), previous[i]);
+    report += item;
+  }
+  return report;
+}
+
+void Plant::reset() noexcept { abi_->reset(instance_); }
+std::int64_t Plant::step_index() const noexcept { return abi_->step_index(instance_); }
+double Plant::time_s() const noexcept {
+  return static_cast<double>(step_index()) * abi_->sample_time_s;
+}
+
+}  // namespace cadmus::plant

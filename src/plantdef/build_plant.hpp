@@ -1,0 +1,35 @@
+// Generated source -> shared object, through the system C++ compiler, cached
+// by content hash: an unchanged plant (same YAML, same Cadmus headers, same
+// compiler and flags) is not compiled again. A failed build leaves nothing
+// in the cache.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "plant_spec.hpp"
+
+namespace cadmus::plantdef {
+
+struct BuildOptions {
+  std::filesystem::path cache_dir;    // $CADMUS_CACHE_DIR, else $XDG_CACHE_HOME/cadmus, else ~/.cache/cadmus
+  std::string compiler;               // $CXX, else c++
+  std::vector<std::string> flags;     // -std=c++20 -O3 -fPIC -shared ...
+  std::filesystem::path include_dir;  // Cadmus's public headers
+  std::filesystem::path library_dir;  // where libcadmus_core.so is, linked by every plant
+};
+
+BuildOptions default_build_options();
+
+struct BuildResult {
+  std::filesystem::path shared_object;
+  std::filesystem::path source;  // the generated C++, kept beside it
+  bool cached = false;           // true when nothing had to be compiled
+};
+
+// Throws cadmus::Error with the compiler's output when compilation fails,
+// or naming the compiler when it cannot be found.
+BuildResult build_plant(const PlantSpec& spec, const BuildOptions& options);
+
+}  // namespace cadmus::plantdef

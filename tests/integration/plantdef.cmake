@@ -1,0 +1,30 @@
+# Plant definitions end to end: build, run, compile errors, the spindle's two
+# forms against scipy. Compiled plants go to a cache inside the build tree.
+set(PLANT_CACHE ${CMAKE_CURRENT_BINARY_DIR}/plant-cache)
+set(SPINDLE_OUT ${CMAKE_CURRENT_BINARY_DIR}/spindle-validation)
+set(PLANT_ENV CADMUS_CACHE_DIR=${PLANT_CACHE})
+
+add_test(NAME plantdef_cli
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/plantdef_cli.sh $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/plantdef ${CMAKE_CURRENT_BINARY_DIR}/plantdef-cli)
+set_tests_properties(plantdef_cli PROPERTIES LABELS integration)
+
+file(MAKE_DIRECTORY ${SPINDLE_OUT})
+add_test(NAME spindle_reference_scipy
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/spindle_reference.py
+          ${SPINDLE_OUT}/reference.csv 20 30)
+add_test(NAME spindle_run_ode
+  COMMAND $<TARGET_FILE:cadmus> run ${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml
+          --offline --duration 20 --set torque_command=30 --quiet --record ${SPINDLE_OUT}/ode.csv)
+add_test(NAME spindle_run_ccde
+  COMMAND $<TARGET_FILE:cadmus> run ${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ccde.yaml
+          --offline --duration 20 --set torque_command=30 --quiet --record ${SPINDLE_OUT}/ccde.csv)
+add_test(NAME spindle_validation
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/spindle_compare.py
+          ${SPINDLE_OUT}/reference.csv ${SPINDLE_OUT}/ode.csv ${SPINDLE_OUT}/ccde.csv)
+set_tests_properties(spindle_reference_scipy PROPERTIES FIXTURES_SETUP spindle_runs
+  LABELS integration)
+set_tests_properties(spindle_run_ode spindle_run_ccde PROPERTIES FIXTURES_SETUP spindle_runs
+  ENVIRONMENT ${PLANT_ENV} LABELS integration)
+set_tests_properties(spindle_validation PROPERTIES FIXTURES_REQUIRED spindle_runs
+  LABELS integration)

@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# cadmus check / build / run on plant files as a user writes them: a good one
+# builds once and then comes from the cache; a compile error is reported at
+# its YAML line and column and leaves no cache entry; a missing compiler is
+# named; a state that becomes NaN stops the run with its name.
+set -uo pipefail
+cadmus=$1 plants=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+export CADMUS_CACHE_DIR=$work/cache
+export LC_ALL=C  # the compiler quotes names in ASCII then
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+expect_in() { grep -qF -- "$1" <<<"$2" || fail "expected '$1' in: $2"; }
+
+good=$plants/good/every_feature.yaml
+out=$("$cadmus" check "$good" 2>&1) || fail "check of a good file: $out"
+out=$("$cadmus" build "$good" 2>&1) || fail "build: $out"
+expect_in "built plant 'every_feature'" "$out"
+out=$("$cadmus" build "$good" 2>&1) || fail "second build: $out"
+expect_in "cached plant 'every_feature'" "$out"
+out=$("$cadmus" run "$good" --offline --duration 1 --set force=3 --set 'taps[2]=7' \
+  --set stiffness=50 --quiet --record "$work/every.csv" 2>&1) || fail "run: $out"
+expect_in "500 steps of 0.002 s" "$out"
+header=$(head -1 "$work/every.csv")
+expect_in "time_s,x,v,force,push,stiffness,taps[0],taps[1],taps[2],samples" "$header"
+[[ $(wc -l <"$work/every.csv") -eq 502 ]] || fail "expected 501 rows and a header"
+last=$(tail -1 "$work/every.csv")
+expect_in ",50,1,2,7,500," "$last"
+
+out=$("$cadmus" run "$good" --offline --duration 1 --set mass=3 2>&1) && fail "set a constant"
+expect_in "a constant cannot be set; declare it as a parameter" "$out"
+out=$("$cadmus" run "$good" --offline --duration 1 --set nothing=3 2>&1) && fail "set unknown"
+expect_in "has no variable 'nothing'" "$out"
+
+bad=$plants/compile_error/misspelt.yaml
+out=$("$cadmus" build "$bad" 2>&1) && fail "a misspelt equation compiled"
+expect_in "$bad:17:21: error: 'velocity' was not declared in this scope" "$out"
+ls "$CADMUS_CACHE_DIR" | grep -q misspelt && fail "a failed build left a cache entry"
+ls "$CADMUS_CACHE_DIR" | grep -q '^tmp-' && fail "a failed build left a work folder"
+
+out=$(CXX=/nonexistent/g++ "$cadmus" build "$bad" 2>&1) && fail "built without a compiler"
+expect_in "C++ compiler '/nonexistent/g++' not found" "$out"
+
+nan=$plants/compile_error/nan_at_one_second.yaml
+out=$("$cadmus" run "$nan" --offline --duration 5 --quiet --record "$work/nan.csv" 2>&1) &&
+  fail "a NaN run succeeded"
+expect_in "state 'y' became inf at t = 1.01 s (step 101); last finite values: y = " "$out"
+[[ $(wc -l <"$work/nan.csv") -eq 102 ]] || fail "the recording must keep the header and the 101 finite samples"
+
+((failures == 0)) && echo "plantdef cli: ok"
+exit $((failures > 0))

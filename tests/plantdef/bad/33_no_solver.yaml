@@ -1,0 +1,6 @@
+# expect: 1:1: the plant needs a 'solver'
+name: lag
+states:
+  x: 0
+derivatives:
+  x: -x
