@@ -37,7 +37,8 @@ mkdir -p "$(dirname "$json")"
 import json
 import sys
 
-ORDER = ["BM_Rk4_Cadmus", "BM_Rk4_Odeint", "BM_Abm4_Cadmus", "BM_Heun_Cadmus", "BM_Euler_Cadmus"]
+ORDER = ["BM_Rk4_Cadmus", "BM_Rk4_Odeint", "BM_Abm4_Cadmus", "BM_Heun_Cadmus", "BM_Euler_Cadmus",
+         "BM_Plant_GeneratedCnc"]
 TO_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
 
@@ -65,7 +66,7 @@ def main(path):
         if name in median:
             cv = agg.get((name, "cv"))
             spread = f"  (cv {100 * cv:.1f} %)" if cv is not None else ""
-            print(f"  {name:<16} {median[name]:9.1f} ns{spread}")
+            print(f"  {name:<22} {median[name]:9.1f} ns{spread}")
     rk4 = median.get("BM_Rk4_Cadmus")
     if rk4 is None:
         print("  no BM_Rk4_Cadmus median: ratios skipped")
@@ -79,6 +80,10 @@ def main(path):
                         ("BM_Euler_Cadmus", "Euler")]:
         if name in median:
             print(f"  {label + ' / RK4':<24} {median[name] / rk4:.3f}")
+    if "BM_Plant_GeneratedCnc" in median:
+        r = median["BM_Plant_GeneratedCnc"] / rk4
+        verdict = "met" if r <= 1.1 else "NOT met"
+        print(f"  generated plant step / hand-written RK4 step  {r:.3f}  (target <= 1.1: {verdict})")
 
 
 main(sys.argv[1])

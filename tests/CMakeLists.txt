@@ -25,6 +25,10 @@ cadmus_test(test_difference_equation unit unit/test_difference_equation.cpp)
 cadmus_test(test_plant_corpus unit unit/plantdef/test_plant_corpus.cpp)
 target_include_directories(test_plant_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
+cadmus_test(test_generated_plant integration integration/test_generated_plant.cpp)
+target_include_directories(test_generated_plant PRIVATE ${PROJECT_SOURCE_DIR}/src
+  ${PROJECT_SOURCE_DIR}/bench)
+
 # Model-library tests: every tests/unit/model/test_<name>.cpp is its own binary.
 file(GLOB model_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp)
 foreach(source ${model_tests})

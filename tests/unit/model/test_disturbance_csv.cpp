@@ -9,6 +9,7 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/model/disturbance/csv_column.hpp"
+#include "test_disturbance_support.hpp"
 
 namespace {
 
@@ -20,29 +21,19 @@ using cadmus::model::read_csv_column;
 using cadmus::model::RecordEnd;
 using Values = std::vector<double>;
 
+using cadmus_test::expect_contains;
+
+// The test's own file; each call replaces it, after the previous one was read.
 fs::path write_text(const std::string& text) {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(testing::TempDir()) / "cadmus_disturbance_csv";
-  fs::create_directories(dir);
-  const fs::path path = dir / (std::string(info->test_suite_name()) + "." + info->name() + ".csv");
+  const fs::path path = cadmus_test::scratch_path("data.csv");
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
   return path;
 }
 
 // The message of the cadmus::Error that reading the column throws.
 std::string refusal(const fs::path& path, const CsvColumn& column, const CsvFormat& format = {}) {
-  try {
-    (void)read_csv_column(path, column, format);
-  } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
-    return e.what();
-  }
-  ADD_FAILURE() << "no cadmus::Error for " << path;
-  return {};
-}
-
-void expect_contains(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+  return cadmus_test::invalid_argument_message(
+      [&] { (void)read_csv_column(path, column, format); });
 }
 
 const std::string recording =

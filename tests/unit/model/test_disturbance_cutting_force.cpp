@@ -16,6 +16,7 @@
 #include "cadmus/model/disturbance/cutting_force_record.hpp"
 #include "cadmus/model/disturbance/feed_direction.hpp"
 #include "cadmus/model/disturbance/recorded_source.hpp"
+#include "test_disturbance_support.hpp"
 
 namespace {
 
@@ -158,19 +159,9 @@ TEST(FeedDirection, OpposesTheFeedOnlyWhenPlantAndReferenceAgree) {
 }
 
 std::string refusal(double f_max, const CuttingForceShape& shape, double phase = phi) {
-  try {
-    CuttingForceProfile p(f_max, shape, phase);
-  } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
+  return cadmus_test::invalid_argument_message([&] { CuttingForceProfile p(f_max, shape, phase); });
 }
-
-void expect_contains(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-}
+using cadmus_test::expect_contains;
 
 TEST(CuttingForceProfile, RefusesWeightsOutsideEqs616And617) {
   expect_contains(

@@ -8,6 +8,7 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/model/disturbance/pulse_train.hpp"
+#include "test_disturbance_support.hpp"
 
 namespace {
 
@@ -69,14 +70,7 @@ TEST(PulseTrain, ZeroAndFullDuty) {
 }
 
 std::string refusal(const PulseTrainSpec& spec, double step_s = h) {
-  try {
-    PulseTrain p(spec, step_s);
-  } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
+  return cadmus_test::invalid_argument_message([&] { PulseTrain p(spec, step_s); });
 }
 
 TEST(PulseTrain, RefusesImpossibleParameters) {

@@ -14,6 +14,7 @@
 #include "cadmus/model/disturbance/counter_random.hpp"
 #include "cadmus/model/disturbance/normal_distribution.hpp"
 #include "cadmus/model/disturbance/random_source.hpp"
+#include "test_disturbance_support.hpp"
 
 namespace {
 
@@ -230,19 +231,9 @@ TEST(NormalQuantile, InvertsTheCdf) {
 }
 
 std::string refusal(const RandomSpec& spec) {
-  try {
-    RandomSource s(spec, h);
-  } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
-    return e.what();
-  }
-  ADD_FAILURE() << "accepted";
-  return {};
+  return cadmus_test::invalid_argument_message([&] { RandomSource s(spec, h); });
 }
-
-void expect_contains(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
-}
+using cadmus_test::expect_contains;
 
 TEST(RandomSource, RefusesImpossibleParameters) {
   using D = RandomDistribution;

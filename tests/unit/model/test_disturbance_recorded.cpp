@@ -14,6 +14,7 @@
 #include "cadmus/error.hpp"
 #include "cadmus/model/disturbance/float32_file.hpp"
 #include "cadmus/model/disturbance/recorded_source.hpp"
+#include "test_disturbance_support.hpp"
 
 namespace {
 
@@ -27,13 +28,9 @@ using cadmus::model::write_float32_file;
 
 constexpr double h = 1e-3;
 
-fs::path scratch(const std::string& name) {
-  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(testing::TempDir()) / "cadmus_disturbance_recorded" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::create_directories(dir);
-  return dir / name;
-}
+using cadmus_test::error_of;
+using cadmus_test::expect_contains;
+const auto scratch = cadmus_test::scratch_path;
 
 void write_bytes(const fs::path& path, const std::vector<unsigned char>& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -47,18 +44,6 @@ fs::path ramp_file(int n) {  // samples 0, 1, ..., n-1
   const auto path = scratch("ramp.dat");
   write_float32_file(path, v);
   return path;
-}
-
-// Runs `make` and returns the cadmus::Error it throws.
-template <class F>
-cadmus::Error error_of(F&& make) {
-  try {
-    make();
-  } catch (const cadmus::Error& e) {
-    return e;
-  }
-  ADD_FAILURE() << "no cadmus::Error thrown";
-  return cadmus::Error(cadmus::ErrorCode::invalid_argument, "");
 }
 
 // The fixture disturbance_numpy_float32_file (tests/integration/disturbance.cmake)
@@ -112,24 +97,23 @@ TEST(Float32File, MissingFileNamesItAndFoundNothing) {
   const auto path = scratch("absent.dat");
   const auto e = error_of([&] { (void)load_float32_source(path, {}, h); });
   EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
-  EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-  EXPECT_NE(std::string(e.what()).find("found 0 samples"), std::string::npos) << e.what();
+  expect_contains(e.what(), path.string());
+  expect_contains(e.what(), "found 0 samples");
 }
 
 TEST(Float32File, EmptyFileNamesItAndFoundNothing) {
   const auto path = scratch("empty.dat");
   write_bytes(path, {});
   const auto e = error_of([&] { (void)load_float32_source(path, {}, h); });
-  EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
-  EXPECT_NE(std::string(e.what()).find("found 0 samples"), std::string::npos) << e.what();
+  expect_contains(e.what(), path.string());
+  expect_contains(e.what(), "found 0 samples");
 }
 
 TEST(Float32File, PartialSampleIsRefused) {
   const auto path = scratch("ragged.dat");
   write_bytes(path, {0, 0, 0x80, 0x3f, 0, 0, 0x80, 0x3f, 1, 2});
   const auto e = error_of([&] { (void)read_float32_file(path); });
-  EXPECT_NE(std::string(e.what()).find("found 2 samples and 2 stray bytes"), std::string::npos)
-      << e.what();
+  expect_contains(e.what(), "found 2 samples and 2 stray bytes");
 }
 
 TEST(Float32File, ShortFileNamesWhatItFoundAndWhatWasAsked) {
@@ -138,15 +122,13 @@ TEST(Float32File, ShortFileNamesWhatItFoundAndWhatWasAsked) {
       error_of([&] { (void)load_float32_source(path, {.start_sample = 50, .count = 60}, h); });
   EXPECT_EQ(e.code(), cadmus::ErrorCode::size_mismatch);
   const std::string m = e.what();
-  EXPECT_NE(m.find(path.string()), std::string::npos) << m;
-  EXPECT_NE(m.find("found 100 samples"), std::string::npos) << m;
-  EXPECT_NE(m.find("start offset 50 + count 60"), std::string::npos) << m;
+  expect_contains(m, path.string());
+  expect_contains(m, "found 100 samples");
+  expect_contains(m, "start offset 50 + count 60");
 
   const auto past = error_of([&] { (void)load_float32_source(path, {.start_sample = 100}, h); });
   EXPECT_EQ(past.code(), cadmus::ErrorCode::size_mismatch);
-  EXPECT_NE(std::string(past.what()).find("found 100 samples, none after the start offset 100"),
-            std::string::npos)
-      << past.what();
+  expect_contains(past.what(), "found 100 samples, none after the start offset 100");
   // Exactly enough is fine.
   EXPECT_EQ(load_float32_source(path, {.start_sample = 40, .count = 60}, h).size(), 60U);
 }
@@ -155,7 +137,7 @@ TEST(Float32File, NonFiniteSampleIsRefusedByIndex) {
   const auto path = scratch("nan.dat");
   write_float32_file(path, std::vector<float>{1.0f, 2.0f, std::numeric_limits<float>::quiet_NaN()});
   const auto e = error_of([&] { (void)load_float32_source(path, {}, h); });
-  EXPECT_NE(std::string(e.what()).find("sample 2"), std::string::npos) << e.what();
+  expect_contains(e.what(), "sample 2");
 }
 
 TEST(RecordedSource, WindowRepeatsPeriodically) {

@@ -98,29 +98,39 @@ TEST(BristleFriction, MeanSlidingForceIsOneThirdOfTheBound) {
 }
 
 // A 130 kg table on bristle friction, the plant pattern: RK4 with the bonds fixed, then
-// update() after the step. Pushed from rest with 0.4 of the bound it oscillates on the
-// N sigma0 spring between 0 and 2 F / (N sigma0) = 0.8 delta_s without breaking a bond
-// (undamped, as the thesis warns). RK4 keeps the amplitude to (h w)^6 and sampling the
-// peak at steps loses (h w)^2 / 8 = 6e-6 of it: 1e-5 relative is allowed.
-TEST(BristleFriction, TableBelowTheBoundOscillatesOnTheBristleSpring) {
-  using State = std::array<double, 2>;
-  const double mass_kg = 130.0;
-  BristleFriction b(count, sigma0, delta_s, 5);
-  const double push_n = 0.4 * b.max_force_n();
-  const auto rhs = [&](const State& s, State& d, double) {
+// update() after each step of h = 1e-5 s (h w = 0.0068 for w = sqrt(N sigma0 / m) =
+// 679 rad/s). observer(x) sees the position after every step.
+using TableState = std::array<double, 2>;  // position m, velocity m/s
+constexpr double table_mass_kg = 130.0;
+constexpr double table_h = 1e-5;
+
+template <class Observer>
+TableState push_table(BristleFriction& b, double push_n, int steps, Observer&& observer) {
+  const auto rhs = [&](const TableState& s, TableState& d, double) {
     d[0] = s[1];
-    d[1] = (push_n - b.force_n(s[0])) / mass_kg;
+    d[1] = (push_n - b.force_n(s[0])) / table_mass_kg;
   };
-  cadmus::solve::Rk4<State> rk4;
-  State s{0.0, 0.0};
-  const double h = 1e-5;  // h w = 0.0068 for w = sqrt(N sigma0 / m) = 679 rad/s
-  double highest = 0.0, lowest = 0.0;
-  for (int k = 0; k < 20000; ++k) {  // 0.2 s, about 20 periods
-    rk4.do_step(rhs, s, k * h, h);
+  cadmus::solve::Rk4<TableState> rk4;
+  TableState s{0.0, 0.0};
+  for (int k = 0; k < steps; ++k) {
+    rk4.do_step(rhs, s, k * table_h, table_h);
     b.update(s[0]);
-    highest = std::max(highest, s[0]);
-    lowest = std::min(lowest, s[0]);
+    observer(s[0]);
   }
+  return s;
+}
+
+// Pushed from rest with 0.4 of the bound the table oscillates on the N sigma0 spring
+// between 0 and 2 F / (N sigma0) = 0.8 delta_s without breaking a bond (undamped, as
+// the thesis warns). RK4 keeps the amplitude to (h w)^6 and sampling the peak at steps
+// loses (h w)^2 / 8 = 6e-6 of it: 1e-5 relative is allowed.
+TEST(BristleFriction, TableBelowTheBoundOscillatesOnTheBristleSpring) {
+  BristleFriction b(count, sigma0, delta_s, 5);
+  double highest = 0.0, lowest = 0.0;
+  push_table(b, 0.4 * b.max_force_n(), 20000, [&](double x) {  // 0.2 s, about 20 periods
+    highest = std::max(highest, x);
+    lowest = std::min(lowest, x);
+  });
   EXPECT_EQ(b.break_count(), 0u);
   EXPECT_NEAR(highest, 0.8 * delta_s, 1e-5 * 0.8 * delta_s);
   EXPECT_NEAR(lowest, 0.0, 1e-5 * 0.8 * delta_s);
@@ -132,26 +142,13 @@ TEST(BristleFriction, TableBelowTheBoundOscillatesOnTheBristleSpring) {
 // resisted by the still-synchronous bristles at some 300 N on average, which adds about
 // 100 N x 2 ms / 20 ms = 10 N. So the mean must lie in [200 N, 220 N].
 TEST(BristleFriction, TableAboveTheBoundBreaksAwayAndSlides) {
-  using State = std::array<double, 2>;
-  const double mass_kg = 130.0;
   BristleFriction b(count, sigma0, delta_s, 5);
   const double push_n = 1.5 * b.max_force_n();
-  const auto rhs = [&](const State& s, State& d, double) {
-    d[0] = s[1];
-    d[1] = (push_n - b.force_n(s[0])) / mass_kg;
-  };
-  cadmus::solve::Rk4<State> rk4;
-  State s{0.0, 0.0};
-  const double h = 1e-5;
   const int steps = 2000;  // 20 ms
-  for (int k = 0; k < steps; ++k) {
-    rk4.do_step(rhs, s, k * h, h);
-    b.update(s[0]);
-  }
-  const double t = steps * h;
+  const auto s = push_table(b, push_n, steps, [](double) {});
   EXPECT_GT(b.break_count(), 10u * count);
   EXPECT_GT(s[0], 100 * delta_s);
-  const double mean_friction_n = push_n - mass_kg * s[1] / t;
+  const double mean_friction_n = push_n - table_mass_kg * s[1] / (steps * table_h);
   EXPECT_GT(mean_friction_n, mean_sliding_n);
   EXPECT_LT(mean_friction_n, 1.1 * mean_sliding_n);
 }

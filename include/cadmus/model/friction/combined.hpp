@@ -68,8 +68,7 @@ class CombinedFriction {
     constexpr const char* part = "combined friction";
     friction_detail::require_nonnegative(part, "Coulomb force", p.coulomb_force_n, "N");
     friction_detail::require_nonnegative(part, "stiction force", p.stiction_force_n, "N");
-    friction_detail::require_stiction_at_least_coulomb(part, p.stiction_force_n,
-                                                       p.coulomb_force_n);
+    friction_detail::require_stiction_at_least_coulomb(part, p.stiction_force_n, p.coulomb_force_n);
     friction_detail::require_nonnegative(part, "viscous coefficient b", p.viscous_coefficient);
     friction_detail::require_positive(part, "viscous exponent delta", p.viscous_exponent);
     friction_detail::require_nonnegative(part, "zero-velocity band eps", p.zero_band_m_s, "m/s");
@@ -87,8 +86,8 @@ class CombinedFriction {
 // at zero between steps, every stage of a step then sees the same state, and the
 // velocity stays exactly zero however long the body sticks.
 struct BodyRates {
-  double position_rate_m_s;   // dx/dt (rad/s on a shaft)
-  double acceleration_m_s2;   // dv/dt (rad/s^2 on a shaft)
+  double position_rate_m_s;  // dx/dt (rad/s on a shaft)
+  double acceleration_m_s2;  // dv/dt (rad/s^2 on a shaft)
 };
 
 // mass_kg > 0 (inertia in kg m^2 on a shaft); not checked here, this runs in the step.

@@ -25,8 +25,8 @@ namespace cadmus::model::friction_detail {
 
 [[noreturn]] inline void refuse(const char* part, const char* parameter, const char* rule,
                                 double value, const char* unit) {
-  std::string message = std::string(part) + ": " + parameter + " must be " + rule + ", got " +
-                        format_value(value);
+  std::string message =
+      std::string(part) + ": " + parameter + " must be " + rule + ", got " + format_value(value);
   if (unit[0] != '\0') message += std::string(" ") + unit;
   throw Error(ErrorCode::invalid_argument, message);
 }

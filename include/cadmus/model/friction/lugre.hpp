@@ -39,10 +39,8 @@ class LuGreFriction {
                                          "N s/m");
     // g(v) divides the deflection rate, so the Coulomb level must be strictly positive.
     friction_detail::require_positive(part, "Coulomb force alpha0", p.coulomb_force_n, "N");
-    friction_detail::require_stiction_at_least_coulomb(part, p.stiction_force_n,
-                                                       p.coulomb_force_n);
-    friction_detail::require_positive(part, "Stribeck velocity v0", p.stribeck_velocity_m_s,
-                                      "m/s");
+    friction_detail::require_stiction_at_least_coulomb(part, p.stiction_force_n, p.coulomb_force_n);
+    friction_detail::require_positive(part, "Stribeck velocity v0", p.stribeck_velocity_m_s, "m/s");
     if (!(p.damping_velocity_m_s > 0.0)) {
       friction_detail::refuse(part, "damping velocity vd", "positive (or infinite)",
                               p.damping_velocity_m_s, "m/s");

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <concepts>
 #include <type_traits>
 #include <utility>
 
@@ -15,8 +14,7 @@ namespace cadmus::model {
 // sigma0(v) when it does not depend on the velocity. Implicit from a number on purpose,
 // so that a plain stiffness can be passed where the model takes a function of v.
 struct ConstantStiffness {
-  constexpr ConstantStiffness(double value_n_per_m) noexcept
-      : stiffness_n_per_m(value_n_per_m) {}
+  constexpr ConstantStiffness(double value_n_per_m) noexcept : stiffness_n_per_m(value_n_per_m) {}
   constexpr double operator()(double /*velocity_m_s*/) const noexcept { return stiffness_n_per_m; }
   double stiffness_n_per_m;
 };
@@ -25,7 +23,7 @@ struct ConstantStiffness {
 // sliding friction being sigma0(v) z0 (a Stribeck curve if it falls with speed). It is
 // stored by value and called in the step: pass a lambda or a std::function built once.
 template <class StiffnessFn = ConstantStiffness>
-  requires std::is_invocable_r_v<double, const StiffnessFn&, double>
+requires std::is_invocable_r_v<double, const StiffnessFn&, double>
 class ResetIntegratorFriction {
   static constexpr bool nothrow = std::is_nothrow_invocable_v<const StiffnessFn&, double>;
 
@@ -59,8 +57,7 @@ class ResetIntegratorFriction {
 
   // Eqs. 3.34-3.35: the force opposing the motion, m a = F_applied - force_n(z, v).
   [[nodiscard]] double force_n(double deflection_m, double velocity_m_s) const noexcept(nothrow) {
-    const double gain =
-        std::abs(deflection_m) < rupture_deflection_m_ ? 1.0 + stiction_gain_ : 1.0;
+    const double gain = std::abs(deflection_m) < rupture_deflection_m_ ? 1.0 + stiction_gain_ : 1.0;
     return gain * stiffness_(velocity_m_s) * deflection_m +
            damping_n_s_per_m_ * deflection_rate_m_s(deflection_m, velocity_m_s);
   }
@@ -86,7 +83,6 @@ class ResetIntegratorFriction {
 };
 
 // A plain number for sigma0 selects the constant stiffness.
-ResetIntegratorFriction(double, double, double, double)
-    -> ResetIntegratorFriction<ConstantStiffness>;
+ResetIntegratorFriction(double, double, double, double)->ResetIntegratorFriction<ConstantStiffness>;
 
 }  // namespace cadmus::model
