@@ -6,6 +6,7 @@ include(GoogleTest)
 function(cadmus_test name label)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE cadmus_core cadmus_warnings GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")

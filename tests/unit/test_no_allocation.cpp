@@ -3,6 +3,8 @@
 // runtime-size states (the case that could allocate) and the CCDE block.
 #include <gtest/gtest.h>
 
+#include "support/allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -13,16 +15,8 @@
 #include "cadmus/solve/steppers.hpp"
 
 namespace {
-std::atomic<long> allocations{0};
+using cadmus::test::allocations;
 }
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 

@@ -3,6 +3,8 @@
 // allocation while each kind of source is sampled.
 #include <gtest/gtest.h>
 
+#include "support/allocation_counter.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -16,16 +18,8 @@
 #include "cadmus/model/disturbance/recorded_source.hpp"
 
 namespace {
-std::atomic<long> allocations{0};
+using cadmus::test::allocations;
 }
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 

@@ -1,0 +1,20 @@
+// Counts every global operator new in the test binary that includes it, so a
+// test can assert that a real-time step allocates nothing. Include it in
+// exactly one source file per binary: it replaces the global operators.
+#pragma once
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace cadmus::test {
+inline std::atomic<long> allocations{0};
+}  // namespace cadmus::test
+
+void* operator new(std::size_t size) {
+  ++cadmus::test::allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
