@@ -47,5 +47,11 @@ out=$("$cadmus" run "$nan" --offline --duration 5 --quiet --record "$work/nan.cs
 expect_in "state 'y' became inf at t = 1.01 s (step 101); last finite values: y = " "$out"
 [[ $(wc -l <"$work/nan.csv") -eq 102 ]] || fail "the recording must keep the header and the 101 finite samples"
 
+# Every plant the project ships builds and runs.
+for plant in "$plants"/../../scenarios/*/*.yaml; do
+  [[ $(basename "$plant") == scenario* ]] && continue
+  out=$("$cadmus" run "$plant" --offline --duration 0.1 --quiet 2>&1) || fail "$plant: $out"
+done
+
 ((failures == 0)) && echo "plantdef cli: ok"
 exit $((failures > 0))

@@ -56,6 +56,20 @@ TEST(PlantCorpus, EveryGoodFileChecksClean) {
   }
 }
 
+// The plants the project ships (scenario files, named scenario*.yaml, are not plants).
+TEST(PlantCorpus, EveryShippedPlantChecksClean) {
+  int plants = 0;
+  for (const auto& e : fs::recursive_directory_iterator(fs::path(CADMUS_SOURCE_DIR) / "scenarios")) {
+    const auto& p = e.path();
+    if (p.extension() != ".yaml" || p.filename().string().rfind("scenario", 0) == 0) continue;
+    cadmus::plantdef::Diagnostics d(p.string());
+    cadmus::plantdef::PlantSpec spec;
+    EXPECT_TRUE(cadmus::plantdef::check_plant(p, d, spec)) << d.format();
+    ++plants;
+  }
+  EXPECT_GE(plants, 5);
+}
+
 TEST(PlantCorpus, AMissingFileIsNamed) {
   cadmus::plantdef::Diagnostics d("no/such/plant.yaml");
   cadmus::plantdef::PlantSpec spec;
