@@ -1,7 +1,9 @@
 # The library behind the command line: one folder per stage of the loop.
 # Model-library sources (those parts that are not header-only) are globbed so
 # that each model can be added as one file.
-file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp)
+file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/emulate/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp)
 # Shared, because compiled plants link against it too: a plant's equations may
 # call the model library (discretisation, difference equations, file sources).
 add_library(cadmus_core SHARED

@@ -30,11 +30,15 @@ cadmus_test(test_generated_plant integration integration/test_generated_plant.cp
 target_include_directories(test_generated_plant PRIVATE ${PROJECT_SOURCE_DIR}/src
   ${PROJECT_SOURCE_DIR}/bench)
 
-# Model-library tests: every tests/unit/model/test_<name>.cpp is its own binary.
-file(GLOB model_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp)
-foreach(source ${model_tests})
+# Area tests: every tests/unit/<area>/test_<name>.cpp is its own binary, with the
+# library's internal headers (src/) on its include path.
+file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/emulate/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/link/test_*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/run/test_*.cpp)
+foreach(source ${area_tests})
   get_filename_component(name ${source} NAME_WE)
   cadmus_test(${name} unit ${source})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endforeach()
 
 # Tests that run an independent Python checker on a file Cadmus wrote, or the
