@@ -15,14 +15,16 @@ add_library(cadmus_core SHARED
   plantdef/diagnostics.cpp
   plantdef/names.cpp
   plantdef/value_types.cpp
+  plantdef/yaml_reader.cpp
   plantdef/parse_plant.cpp
   plantdef/validate_plant.cpp
   plantdef/generate_plant.cpp
   plantdef/build_plant.cpp
 )
 target_include_directories(cadmus_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(cadmus_core PRIVATE cadmus_warnings Eigen3::Eigen yaml-cpp ${CMAKE_DL_LIBS})
+target_link_libraries(cadmus_core PRIVATE cadmus_warnings Eigen3::Eigen yaml-cpp fmt::fmt ${CMAKE_DL_LIBS})
 # Generated plants are compiled against the public headers where they are.
 target_compile_definitions(cadmus_core PRIVATE CADMUS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"
-  CADMUS_LIBRARY_DIR="$<TARGET_FILE_DIR:cadmus_core>")
+  CADMUS_LIBRARY_DIR="$<TARGET_FILE_DIR:cadmus_core>"
+  CADMUS_FIRMWARE_BIN_DIR="${PROJECT_BINARY_DIR}/firmware")
 target_include_directories(cadmus_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

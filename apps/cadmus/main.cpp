@@ -8,6 +8,8 @@
 #include "demo_spindle.hpp"
 #include "generate_cutting_forces.hpp"
 #include "plant_commands.hpp"
+#include "scenario/parse_scenario.hpp"
+#include "scenario_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Cadmus: hardware-in-the-loop simulation of the machine a controller drives"};
@@ -45,12 +47,16 @@ int main(int argc, char** argv) {
   build_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
   cadmus::app::OfflineRunOptions run;
   bool offline = false;
-  auto* run_cmd = app.add_subcommand("run", "run a plant");
-  run_cmd->add_option("FILE", run.file, "plant.yaml")->required();
-  run_cmd->add_flag("--offline", offline, "as fast as possible, inputs held as set")->required();
-  run_cmd->add_option("--duration", run.duration_s, "simulated time [s]")->required();
+  std::string timing_json;
+  bool check_only = false;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario, or a plant offline");
+  run_cmd->add_option("FILE", run.file, "scenario.yaml, or plant.yaml with --offline")->required();
+  run_cmd->add_flag("--offline", offline, "a plant: as fast as possible, inputs held as set");
+  run_cmd->add_option("--duration", run.duration_s, "simulated time [s]");
   run_cmd->add_option("--set", run.sets, "name=value or name[i]=value, before the first step");
   run_cmd->add_option("--record", run.record_csv, "write every step to this CSV file");
+  run_cmd->add_option("--timing-json", timing_json, "a scenario: write timing statistics here");
+  run_cmd->add_flag("--check", check_only, "a scenario: check it and its plant, do not run");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
 
   CLI11_PARSE(app, argc, argv);
@@ -59,7 +65,19 @@ int main(int argc, char** argv) {
     if (cutting_cmd->parsed()) return cadmus::app::run_cutting_forces(cutting);
     if (check_cmd->parsed()) return cadmus::app::check_command(plant_file);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
-    if (run_cmd->parsed()) return cadmus::app::run_offline_command(run);
+    if (run_cmd->parsed()) {
+      if (cadmus::scenario::looks_like_scenario(run.file)) {
+        return cadmus::app::run_scenario_command(
+            {run.file, run.duration_s, run.record_csv, timing_json, run.sets, check_only});
+      }
+      if (!offline) {
+        fmt::print(stderr, "cadmus: error: {} is a plant, which runs with --offline --duration S; "
+                           "a run with a clock or a controller needs a scenario file\n",
+                   run.file);
+        return 1;
+      }
+      return cadmus::app::run_offline_command(run);
+    }
   } catch (const std::exception& e) {
     fmt::print(stderr, "cadmus: error: {}\n", e.what());
     return 1;

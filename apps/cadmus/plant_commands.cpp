@@ -43,35 +43,6 @@ std::optional<plantdef::BuildResult> build(const std::string& file, bool say) {
   return result;
 }
 
-// "name=value" or "name[i]=value" -> a handle and the value.
-void apply_set(plant::Plant& p, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw Error(ErrorCode::invalid_argument,
-                "--set '" + assignment + "': expected name=value or name[index]=value");
-  }
-  std::string name = assignment.substr(0, eq);
-  std::size_t element = 0;
-  if (const auto bracket = name.find('['); bracket != std::string::npos && name.back() == ']') {
-    element = std::stoul(name.substr(bracket + 1, name.size() - bracket - 2));
-    name = name.substr(0, bracket);
-  }
-  const std::string text = assignment.substr(eq + 1);
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-    throw Error(ErrorCode::invalid_argument, "--set " + name + ": '" + text + "' is not a finite number");
-  }
-  const auto& info = p.variables()[p.index_of(name)];
-  if (info.kind == Kind::constant || info.kind == Kind::output) {
-    throw Error(ErrorCode::invalid_argument,
-                "--set " + name + ": a " + std::string(plant::to_string(info.kind)) +
-                    " cannot be set" +
-                    (info.kind == Kind::constant ? "; declare it as a parameter" : ""));
-  }
-  p.handle(name, element).set(value);
-}
-
 // Every recorded column: all variables but constants, arrays element by element.
 struct Column {
   std::string header;
@@ -124,6 +95,34 @@ void show_progress(double t, double duration, bool final) {
 }
 
 }  // namespace
+
+void apply_set(plant::Plant& p, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw Error(ErrorCode::invalid_argument,
+                "--set '" + assignment + "': expected name=value or name[index]=value");
+  }
+  std::string name = assignment.substr(0, eq);
+  std::size_t element = 0;
+  if (const auto bracket = name.find('['); bracket != std::string::npos && name.back() == ']') {
+    element = std::stoul(name.substr(bracket + 1, name.size() - bracket - 2));
+    name = name.substr(0, bracket);
+  }
+  const std::string text = assignment.substr(eq + 1);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
+    throw Error(ErrorCode::invalid_argument, "--set " + name + ": '" + text + "' is not a finite number");
+  }
+  const auto& info = p.variables()[p.index_of(name)];
+  if (info.kind == Kind::constant || info.kind == Kind::output) {
+    throw Error(ErrorCode::invalid_argument,
+                "--set " + name + ": a " + std::string(plant::to_string(info.kind)) +
+                    " cannot be set" +
+                    (info.kind == Kind::constant ? "; declare it as a parameter" : ""));
+  }
+  p.handle(name, element).set(value);
+}
 
 int check_command(const std::string& file) {
   if (!checked_spec(file)) return 1;

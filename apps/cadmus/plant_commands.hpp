@@ -5,7 +5,16 @@
 #include <string>
 #include <vector>
 
+namespace cadmus::plant {
+class Plant;
+}
+
 namespace cadmus::app {
+
+// Applies "name=value" or "name[i]=value" (from --set) to an input,
+// disturbance, parameter, state or variable; throws cadmus::Error naming the
+// problem (unknown name, a constant or output, not a number).
+void apply_set(plant::Plant& plant, const std::string& assignment);
 
 // Prints every problem as file:line:column: message; returns 0 when none.
 int check_command(const std::string& file);

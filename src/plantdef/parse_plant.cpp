@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "names.hpp"
+#include "yaml_reader.hpp"
 #include "validate_plant.hpp"
 #include "value_types.hpp"
 
@@ -45,25 +46,13 @@ std::vector<std::string> fields_for(Kind kind) {
 
 std::string kind_word(Kind kind) { return std::string(plant::to_string(kind)); }
 
-class Parser {
+class Parser : private YamlReader {
  public:
-  Parser(std::vector<std::string> lines, Diagnostics& d) : lines_(std::move(lines)), d_(d) {}
+  using YamlReader::YamlReader;
 
   void parse(const YAML::Node& root, PlantSpec& spec);
 
  private:
-  static Location at(const YAML::Node& n) {
-    return {n.Mark().line + 1, n.Mark().column + 1};
-  }
-  void error(const YAML::Node& n, std::string message) { d_.error(at(n), std::move(message)); }
-
-  bool expect_map(const YAML::Node& n, const std::string& what);
-  void check_fields(const YAML::Node& map, const std::vector<std::string>& allowed,
-                    const std::string& context);
-  std::optional<std::string> scalar(const YAML::Node& n, const std::string& what);
-  Code code(const YAML::Node& n, const std::string& what);
-  std::optional<double> number(const YAML::Node& n, const std::string& what);
-  std::optional<int> positive_integer(const YAML::Node& n, const std::string& what);
 
   void parse_solver(const YAML::Node& n, Solver& s);
   void parse_includes(const YAML::Node& n, std::vector<std::string>& out);
@@ -74,99 +63,7 @@ class Parser {
   void parse_derivatives(const YAML::Node& n, std::vector<Derivative>& out);
   void parse_outputs(const YAML::Node& n, std::vector<Output>& out);
 
-  std::vector<std::string> lines_;
-  Diagnostics& d_;
 };
-
-bool Parser::expect_map(const YAML::Node& n, const std::string& what) {
-  if (n.IsNull()) return false;  // an empty section
-  if (!n.IsMap()) {
-    error(n, what + " must be a mapping of name: value");
-    return false;
-  }
-  return true;
-}
-
-void Parser::check_fields(const YAML::Node& map, const std::vector<std::string>& allowed,
-                          const std::string& context) {
-  std::set<std::string> seen;
-  for (auto it = map.begin(); it != map.end(); ++it) {
-    const auto key = it->first.Scalar();
-    if (!seen.insert(key).second) {
-      error(it->first, "duplicate field '" + key + "' in " + context);
-      continue;
-    }
-    if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-    std::string message = "unknown field '" + key + "' in " + context;
-    if (const auto hint = closest(key, allowed); !hint.empty()) {
-      message += " (did you mean '" + hint + "'?)";
-    }
-    error(it->first, message);
-  }
-}
-
-std::optional<std::string> Parser::scalar(const YAML::Node& n, const std::string& what) {
-  if (!n.IsScalar()) {
-    error(n, "type mismatch: " + what + " must be a single value, not a " +
-                 (n.IsMap() ? "mapping" : n.IsSequence() ? "list" : "null"));
-    return std::nullopt;
-  }
-  return n.Scalar();
-}
-
-// Where the user's C++ text starts: block scalars (| or >) start on the next
-// line at the block's indentation; quoted ones one column after the quote.
-Code Parser::code(const YAML::Node& n, const std::string& what) {
-  Code c;
-  c.where = at(n);
-  if (n.IsNull()) {
-    c.present = true;  // "key:" with nothing after it: an empty equation
-    return c;
-  }
-  const auto text = scalar(n, what);
-  if (!text) return c;
-  c.text = *text;
-  c.present = true;
-  const std::size_t line0 = static_cast<std::size_t>(n.Mark().line);
-  const std::size_t col0 = static_cast<std::size_t>(n.Mark().column);
-  const char first = line0 < lines_.size() && col0 < lines_[line0].size() ? lines_[line0][col0] : 0;
-  if (first == '|' || first == '>') {
-    for (std::size_t l = line0 + 1; l < lines_.size(); ++l) {
-      const auto indent = lines_[l].find_first_not_of(' ');
-      if (indent == std::string::npos) continue;
-      c.where = {static_cast<int>(l) + 1, static_cast<int>(indent) + 1};
-      break;
-    }
-  } else if (first == '"' || first == '\'') {
-    c.where.column += 1;
-  }
-  return c;
-}
-
-std::optional<double> Parser::number(const YAML::Node& n, const std::string& what) {
-  const auto text = scalar(n, what);
-  if (!text) return std::nullopt;
-  if (*text == ".inf" || *text == ".Inf" || *text == "+.inf") {
-    return std::numeric_limits<double>::infinity();
-  }
-  if (*text == "-.inf" || *text == "-.Inf") return -std::numeric_limits<double>::infinity();
-  std::string problem;
-  const auto v = parse_value(*text, plant::Type::f64, problem);
-  if (!v) error(n, "bad value for " + what + ": " + problem);
-  return v;
-}
-
-std::optional<int> Parser::positive_integer(const YAML::Node& n, const std::string& what) {
-  const auto text = scalar(n, what);
-  if (!text) return std::nullopt;
-  std::string problem;
-  const auto v = parse_value(*text, plant::Type::i32, problem);
-  if (!v || *v < 1) {
-    error(n, what + " must be a positive integer, got '" + *text + "'");
-    return std::nullopt;
-  }
-  return static_cast<int>(*v);
-}
 
 void Parser::parse(const YAML::Node& root, PlantSpec& spec) {
   if (!root.IsMap()) {
@@ -392,32 +289,15 @@ void Parser::parse_outputs(const YAML::Node& n, std::vector<Output>& out) {
   }
 }
 
-std::vector<std::string> read_lines(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
 }  // namespace
 
 std::optional<PlantSpec> parse_plant(const std::filesystem::path& file, Diagnostics& diagnostics) {
-  std::ifstream probe(file);
-  if (!probe) {
-    diagnostics.error({0, 0}, "cannot open plant file");
-    return std::nullopt;
-  }
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& e) {
-    diagnostics.error({e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
-    return std::nullopt;
-  }
+  auto document = load_yaml(file, "plant file", diagnostics);
+  if (!document) return std::nullopt;
   PlantSpec spec;
   spec.file = file.string();
-  Parser parser(read_lines(file), diagnostics);
-  parser.parse(root, spec);
+  Parser parser(std::move(document->lines), diagnostics);
+  parser.parse(document->root, spec);
   return spec;
 }
 

@@ -1,0 +1,274 @@
+#include "scenario_command.hpp"
+
+#include <fcntl.h>
+#include <fmt/core.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "cadmus/error.hpp"
+#include "cadmus/link/link.hpp"
+#include "cadmus/link/register_map.hpp"
+#include "cadmus/link/serial_link.hpp"
+#include "cadmus/link/udp_link.hpp"
+#include "cadmus/plant/plant.hpp"
+#include "plant_commands.hpp"
+#include "plantdef/build_plant.hpp"
+#include "plantdef/parse_plant.hpp"
+#include "run/controller_process.hpp"
+#include "run/executive.hpp"
+#include "run/realtime_setup.hpp"
+#include "run/resolved_scenario.hpp"
+#include "scenario/parse_scenario.hpp"
+
+namespace cadmus::app {
+namespace {
+
+namespace fs = std::filesystem;
+using scenario::ScenarioSpec;
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_signal(int) { interrupted.store(true); }
+
+void install_signal_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+}
+
+std::optional<ScenarioSpec> checked_scenario(const std::string& file) {
+  plantdef::Diagnostics d(file);
+  auto spec = scenario::parse_scenario(file, d);
+  if (!spec || !d.empty()) {
+    fmt::print(stderr, "{}", d.format());
+    return std::nullopt;
+  }
+  return spec;
+}
+
+// The plant named by the scenario, checked, built (or cached) and loaded.
+std::optional<plant::Plant> load_plant(const ScenarioSpec& s) {
+  const fs::path file = fs::path(s.folder) / s.plant_file;
+  plantdef::Diagnostics d(file.string());
+  plantdef::PlantSpec plant_spec;
+  if (!plantdef::check_plant(file, d, plant_spec)) {
+    fmt::print(stderr, "{}", d.format());
+    return std::nullopt;
+  }
+  const auto built = plantdef::build_plant(plant_spec, plantdef::default_build_options());
+  return plant::Plant::load(built.shared_object);
+}
+
+std::vector<link::RegisterSpec> register_specs(const ScenarioSpec& s) {
+  std::vector<link::RegisterSpec> specs;
+  for (const auto& r : s.link.registers) specs.push_back(r.spec);
+  return specs;
+}
+
+// A pty pair when the scenario asks for `device: pty`: Cadmus keeps the
+// master, the controller gets the slave's path.
+struct PtyPair {
+  int master = -1;
+  std::string slave_path;
+  ~PtyPair() {
+    if (master >= 0) close(master);
+  }
+};
+
+std::unique_ptr<PtyPair> open_pty() {
+  auto p = std::make_unique<PtyPair>();
+  p->master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (p->master < 0 || grantpt(p->master) != 0 || unlockpt(p->master) != 0) {
+    throw Error(ErrorCode::invalid_argument, "cannot create a pty pair for the controller link");
+  }
+  fcntl(p->master, F_SETFD, FD_CLOEXEC);  // the controller must not hold the master open
+  p->slave_path = ptsname(p->master);
+  return p;
+}
+
+struct OpenLink {
+  std::unique_ptr<link::Link> link;
+  std::unique_ptr<PtyPair> pty;
+  std::string device;  // what the controller is given
+  int port = 0;
+};
+
+OpenLink open_link(const ScenarioSpec& s, link::RegisterMap& map) {
+  OpenLink out;
+  const bool lockstep = s.clock.mode == scenario::ClockMode::lockstep;
+  const double time_scale = s.clock.mode == scenario::ClockMode::scaled ? 1.0 / s.clock.factor : 1.0;
+  if (s.link.transport == scenario::Transport::serial) {
+    link::SerialSettings serial;
+    serial.device = s.link.device;
+    serial.baud = s.link.baud;
+    serial.parity = s.link.parity;
+    serial.data_bits = s.link.data_bits;
+    serial.stop_bits = s.link.stop_bits;
+    serial.inter_byte_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        std::chrono::duration<double>(s.link.inter_byte_timeout_s * time_scale));
+    if (s.link.device == "pty") {
+      out.pty = open_pty();
+      out.device = out.pty->slave_path;
+      out.link = link::open_serial_protoc16_fd(out.pty->master, serial, map, lockstep);
+    } else {
+      out.device = s.link.device;
+      out.link = link::open_serial_protoc16(serial, map, lockstep);
+    }
+  } else if (s.link.transport == scenario::Transport::udp) {
+    link::UdpSettings udp;
+    udp.bind_address = s.link.bind_address;
+    udp.port = s.link.port;
+    out.link = link::open_udp(udp, map, lockstep);
+    out.port = out.link->port();
+    out.device = s.link.bind_address;
+  }
+  return out;
+}
+
+void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::ResolvedScenario& r,
+                   const run::RunResult& result, const std::string& link_name,
+                   const std::optional<link::Link::Counters>& link_counters,
+                   const link::RegisterMap* map) {
+  fmt::print("run {}{}{}\n", to_string(result.status), result.reason.empty() ? "" : ": ",
+             result.reason);
+  fmt::print("  {} steps of {} s = {:.6g} s simulated in {:.3f} s wall (real-time factor {:.3g})\n",
+             result.steps, p.sample_time_s(), result.simulated_s, result.wall_s,
+             result.wall_s > 0 ? result.simulated_s / result.wall_s : 0.0);
+  const auto& c = result.compute;
+  fmt::print("  compute per step: mean {:.2f} us, p50 {:.1f} us, p99 {:.1f} us, p99.9 {:.1f} us, max {:.1f} us\n",
+             c.mean_ns() / 1e3, c.quantile_ns(0.5) / 1e3, c.quantile_ns(0.99) / 1e3,
+             c.quantile_ns(0.999) / 1e3, c.max_ns() / 1e3);
+  if (result.latency.count() > 0) {
+    const auto& w = result.latency;
+    fmt::print("  wake-up latency: p50 {:.1f} us, p99 {:.1f} us, p99.9 {:.1f} us, max {:.1f} us; "
+               "{} overruns (policy {}), {} periods skipped\n",
+               w.quantile_ns(0.5) / 1e3, w.quantile_ns(0.99) / 1e3, w.quantile_ns(0.999) / 1e3,
+               w.max_ns() / 1e3, result.overruns,
+               s.clock.overrun == scenario::OverrunPolicy::skip ? "skip" : "catch_up",
+               result.missed_periods);
+  }
+  for (const auto& e : result.events) {
+    fmt::print("  event at t = {:.6g} s (step {}): {}\n", e.time_s, e.step, r.events[e.event].text);
+  }
+  if (link_counters) {
+    const auto& k = *link_counters;
+    fmt::print("  link {}: {} bytes in, {} out, {} garbage bytes, {} truncated writes, "
+               "{} malformed datagrams, {} retries answered\n",
+               link_name, k.bytes_in, k.bytes_out, k.garbage_bytes, k.truncated_writes,
+               k.malformed_datagrams, k.retries_answered);
+  }
+  if (map) {
+    const auto& k = map->counters();
+    fmt::print("  registers: {} unmapped reads, {} refused writes, {} saturated sensor values\n",
+               k.unmapped_reads, k.refused_writes, k.saturated_sensors);
+  }
+  for (const auto& w : result.warnings) fmt::print("  warning: {}\n", w);
+}
+
+void write_timing_json(const std::string& path, const run::RunResult& r) {
+  std::ofstream out(path);
+  if (!out) throw Error(ErrorCode::invalid_argument, "cannot write timing statistics '" + path + "'");
+  out << "{\"status\": \"" << to_string(r.status) << "\", \"steps\": " << r.steps
+      << ", \"simulated_s\": " << r.simulated_s << ", \"wall_s\": " << r.wall_s
+      << ", \"overruns\": " << r.overruns << ", \"missed_periods\": " << r.missed_periods
+      << ", \"lost_records\": " << r.lost_records << ",\n \"compute\": " << r.compute.json()
+      << ",\n \"latency\": " << r.latency.json() << "}\n";
+}
+
+}  // namespace
+
+int run_scenario_command(const ScenarioRunOptions& options) {
+  auto spec = checked_scenario(options.file);
+  if (!spec) return 1;
+  if (options.duration_s > 0) spec->duration_s = options.duration_s;
+  if (!options.record_csv.empty()) spec->record.file = options.record_csv;
+  auto plant = load_plant(*spec);
+  if (!plant) return 1;
+
+  plantdef::Diagnostics d(options.file);
+  auto resolved = run::resolve_scenario(*spec, *plant, d);
+  if (!resolved) {
+    fmt::print(stderr, "{}", d.format());
+    return 1;
+  }
+  for (const auto& s : options.sets) apply_set(*plant, s);
+  if (options.check_only) {
+    fmt::print("{}: ok (plant '{}')\n", options.file, plant->name());
+    return 0;
+  }
+
+  std::unique_ptr<link::RegisterMap> map;
+  OpenLink link;
+  if (spec->link.transport != scenario::Transport::none) {
+    map = std::make_unique<link::RegisterMap>(register_specs(*spec));
+    link = open_link(*spec, *map);
+  }
+  std::unique_ptr<run::CsvRecorder> recorder;
+  if (!spec->record.file.empty()) {
+    std::vector<std::string> headers{"time_s"};
+    for (const auto& c : resolved->record) headers.push_back(c.header);
+    std::vector<std::string> texts;
+    for (const auto& e : resolved->events) texts.push_back(e.text);
+    recorder = std::make_unique<run::CsvRecorder>(spec->record.file, headers, texts);
+  }
+  std::unique_ptr<run::ControllerProcess> controller;
+  if (spec->controller) {
+    controller = std::make_unique<run::ControllerProcess>(spec->controller->command, link.device, link.port);
+  }
+  install_signal_handlers();
+  const auto warnings = run::prepare_realtime(spec->clock);
+  for (const auto& w : warnings) fmt::print(stderr, "cadmus: warning: {}\n", w);
+  fmt::print("running {} ({} clock, seed {}){}\n", options.file,
+             spec->clock.mode == scenario::ClockMode::lockstep   ? "lockstep"
+             : spec->clock.mode == scenario::ClockMode::realtime ? "realtime"
+             : spec->clock.mode == scenario::ClockMode::scaled   ? "scaled"
+                                                                 : "offline",
+             spec->seed, link.link ? ", link " + link.link->describe() : "");
+  std::fflush(stdout);
+
+  run::ExecutiveOptions eo{spec->clock, &interrupted, static_cast<std::uint64_t>(spec->record.every)};
+  run::Executive executive(*plant, *resolved, link.link.get(), map.get(), recorder.get(), eo);
+  auto result = executive.run();
+  result.warnings = warnings;
+  const auto link_counters = link.link ? std::optional(link.link->counters()) : std::nullopt;
+  const std::string link_name = link.link ? link.link->describe() : "";
+  // A UDP controller learns the run's end from the status of its next reply:
+  // keep answering (finished or stalled, no more steps) until it exits. A
+  // serial one learns it when the line hangs up: close the link at once.
+  if (controller && link.link && spec->link.transport == scenario::Transport::udp) {
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration<double>(spec->controller->exit_timeout_s);
+    while (controller->running() && std::chrono::steady_clock::now() < end) {
+      link.link->poll(std::chrono::milliseconds(20));
+    }
+  }
+  link.link.reset();
+  link.pty.reset();
+  if (controller) {
+    fmt::print("controller {}: {}\n", controller->program(),
+               controller->finish(spec->controller->exit_timeout_s));
+  }
+  print_summary(*spec, *plant, *resolved, result, link_name, link_counters, map.get());
+  if (recorder) fmt::print("  recorded {} rows to {} ({} lost)\n", recorder->written(),
+                           recorder->file().string(), result.lost_records);
+  if (!options.timing_json.empty()) write_timing_json(options.timing_json, result);
+  switch (result.status) {
+    case run::RunStatus::failed: return 1;
+    case run::RunStatus::stalled: return 2;
+    case run::RunStatus::interrupted: return 130;
+    default: return 0;
+  }
+}
+
+}  // namespace cadmus::app

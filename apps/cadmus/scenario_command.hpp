@@ -1,0 +1,21 @@
+// `cadmus run SCENARIO.yaml`: a plant, a clock, a controller link, sources,
+// events and a recording, run to the end, with a summary and timing figures.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cadmus::app {
+
+struct ScenarioRunOptions {
+  std::string file;
+  double duration_s = 0.0;        // > 0 overrides the scenario's
+  std::string record_csv;         // overrides the scenario's recording file
+  std::string timing_json;        // write the timing statistics here
+  std::vector<std::string> sets;  // name=value before the first step
+  bool check_only = false;        // check the scenario and its plant, do not run
+};
+
+int run_scenario_command(const ScenarioRunOptions& options);
+
+}  // namespace cadmus::app

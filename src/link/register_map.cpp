@@ -1,0 +1,196 @@
+// Validation of a register map and the raw/engineering bookkeeping behind it.
+#include "cadmus/link/register_map.hpp"
+
+#include <bit>
+#include <cmath>
+
+#include "cadmus/error.hpp"
+#include "cadmus/link/register_encoding.hpp"
+
+namespace cadmus::link {
+namespace {
+
+[[noreturn]] void reject(const RegisterSpec& s, const std::string& why) {
+  throw Error(ErrorCode::invalid_argument,
+              "register '" + s.name + "' (id " + std::to_string(s.id) + "): " + why);
+}
+
+bool valid_id(int id) noexcept { return id >= 0 && id < register_count; }
+
+void check_kind(const RegisterSpec& s) {
+  if (s.direction != Direction::command && s.direction != Direction::sensor)
+    reject(s, "direction " + std::to_string(static_cast<int>(s.direction)) +
+                  " is neither command nor sensor");
+  switch (s.encoding) {
+    case Encoding::unsigned_offset:
+    case Encoding::signed_scaled:
+    case Encoding::counter:
+    case Encoding::float32:
+      break;
+    default:
+      reject(s, "encoding " + std::to_string(static_cast<int>(s.encoding)) +
+                    " is not one of unsigned, signed, counter, float32");
+  }
+  // A wrapping count has no meaning as an actuator command: a controller writes levels.
+  if (s.encoding == Encoding::counter && s.direction == Direction::command)
+    reject(s, "the counter encoding is for sensors only");
+}
+
+void check_numbers(const RegisterSpec& s) {
+  if (!std::isfinite(s.offset)) reject(s, "offset " + std::to_string(s.offset) + " is not finite");
+  if (!std::isfinite(s.scale) || s.scale == 0.0)
+    reject(s, "scale " + std::to_string(s.scale) + " must be finite and non-zero");
+  if (s.offset != 0.0 && s.encoding != Encoding::unsigned_offset)
+    reject(s, "offset " + std::to_string(s.offset) + " applies to the unsigned encoding only");
+  const bool takes_scale =
+      s.encoding == Encoding::unsigned_offset || s.encoding == Encoding::signed_scaled;
+  if (s.scale != 1.0 && !takes_scale)
+    reject(s, "scale " + std::to_string(s.scale) +
+                  " applies to the unsigned and signed encodings only");
+}
+
+}  // namespace
+
+RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(specs)) {
+  for (std::size_t i = 0; i < specs_.size(); ++i) {
+    const RegisterSpec& s = specs_[i];
+    if (s.name.empty())
+      throw Error(ErrorCode::invalid_argument,
+                  "register id " + std::to_string(s.id) + " has an empty name");
+    for (std::size_t j = 0; j < i; ++j)
+      if (specs_[j].name == s.name)
+        reject(s, "name already used by register id " + std::to_string(specs_[j].id));
+    if (!valid_id(s.id)) reject(s, "id outside 0.." + std::to_string(register_count - 1));
+    check_kind(s);
+    check_numbers(s);
+    const int n = width(s.encoding);
+    if (!valid_id(s.id + n - 1))
+      reject(s, "a float32 needs registers " + std::to_string(s.id) + " and " +
+                    std::to_string(s.id + 1) + "; " + std::to_string(s.id + 1) + " is outside 0.." +
+                    std::to_string(register_count - 1));
+    for (int k = 0; k < n; ++k) {
+      const Slot& taken = slots_[static_cast<std::size_t>(s.id + k)];
+      if (taken.spec >= 0)
+        reject(s, "register " + std::to_string(s.id + k) + " is already used by '" +
+                      specs_[static_cast<std::size_t>(taken.spec)].name + "'");
+      slots_[static_cast<std::size_t>(s.id + k)] = {static_cast<std::int16_t>(i), k == 1};
+      if (s.direction == Direction::command) command_mask_ |= 1u << (s.id + k);
+    }
+    // Every register starts at the encoding of 0, so an unwritten command is no torque
+    // rather than whatever raw 0 happens to mean (-32 N m for the thesis's encoding).
+    store_raw(s, encode(s, 0.0).raw);
+    if (s.direction == Direction::command) refresh_command(s);
+  }
+}
+
+std::uint16_t RegisterMap::read_raw(int id) noexcept {
+  if (!is_mapped(id)) {
+    ++counters_.unmapped_reads;
+    return 0;
+  }
+  ++counters_.reads;
+  return raw_[static_cast<std::size_t>(id)];
+}
+
+bool RegisterMap::write_raw(int id, std::uint16_t raw) noexcept {
+  if (!is_command(id)) {
+    ++counters_.refused_writes;
+    return false;
+  }
+  const Slot slot = slots_[static_cast<std::size_t>(id)];
+  const RegisterSpec& spec = specs_[static_cast<std::size_t>(slot.spec)];
+  raw_[static_cast<std::size_t>(id)] = raw;
+  written_mask_ |= 1u << id;
+  ++counters_.writes;
+  // The exponent of a single lies wholly in its high half, so whether the value is finite
+  // is known, and counted once, when the high half arrives.
+  if (spec.encoding == Encoding::float32 && !slot.low_half && (raw & 0x7F80u) == 0x7F80u)
+    ++counters_.nonfinite_commands;
+  refresh_command(spec);
+  return true;
+}
+
+bool RegisterMap::commands_complete() const noexcept {
+  return command_mask_ != 0 && (written_mask_ & command_mask_) == command_mask_;
+}
+
+void RegisterMap::clear_written() noexcept { written_mask_ = 0; }
+
+bool RegisterMap::is_mapped(int id) const noexcept {
+  return valid_id(id) && slots_[static_cast<std::size_t>(id)].spec >= 0;
+}
+
+bool RegisterMap::is_command(int id) const noexcept {
+  return valid_id(id) && (command_mask_ >> id & 1u) != 0;
+}
+
+double RegisterMap::command_value(int id) const noexcept {
+  const RegisterSpec* s = spec_starting_at(id);
+  if (s == nullptr || s->direction != Direction::command) return 0.0;
+  return command_value_[static_cast<std::size_t>(id)];
+}
+
+void RegisterMap::set_sensor(int id, double value) noexcept {
+  const RegisterSpec* s = spec_starting_at(id);
+  if (s == nullptr || s->direction != Direction::sensor) {
+    ++counters_.misdirected_sets;
+    return;
+  }
+  const Encoded e = encode(*s, value);
+  if (e.status == EncodeStatus::not_finite) {
+    ++counters_.nonfinite_sensors;
+    return;
+  }
+  if (e.status == EncodeStatus::saturated) ++counters_.saturated_sensors;
+  store_raw(*s, e.raw);
+}
+
+double RegisterMap::value(int id) const noexcept {
+  const RegisterSpec* s = spec_starting_at(id);
+  if (s == nullptr) return 0.0;
+  if (s->direction == Direction::command) return command_value(id);
+  return decode(*s, raw_of(*s));
+}
+
+std::uint16_t RegisterMap::peek_raw(int id) const noexcept {
+  return is_mapped(id) ? raw_[static_cast<std::size_t>(id)] : std::uint16_t{0};
+}
+
+const RegisterSpec* RegisterMap::find(std::string_view name) const noexcept {
+  for (const RegisterSpec& s : specs_)
+    if (s.name == name) return &s;
+  return nullptr;
+}
+
+int RegisterMap::command_register_count() const noexcept { return std::popcount(command_mask_); }
+
+const RegisterSpec* RegisterMap::spec_starting_at(int id) const noexcept {
+  if (!is_mapped(id)) return nullptr;
+  const Slot slot = slots_[static_cast<std::size_t>(id)];
+  return slot.low_half ? nullptr : &specs_[static_cast<std::size_t>(slot.spec)];
+}
+
+std::uint32_t RegisterMap::raw_of(const RegisterSpec& spec) const noexcept {
+  const auto i = static_cast<std::size_t>(spec.id);
+  if (spec.encoding != Encoding::float32) return raw_[i];
+  return static_cast<std::uint32_t>(raw_[i]) << 16 | raw_[i + 1];
+}
+
+void RegisterMap::store_raw(const RegisterSpec& spec, std::uint32_t raw) noexcept {
+  const auto i = static_cast<std::size_t>(spec.id);
+  if (spec.encoding != Encoding::float32) {
+    raw_[i] = static_cast<std::uint16_t>(raw);
+    return;
+  }
+  raw_[i] = static_cast<std::uint16_t>(raw >> 16);
+  raw_[i + 1] = static_cast<std::uint16_t>(raw & 0xFFFFu);
+}
+
+// A float32 is decoded after either half arrives; the value the executive sees is only
+// consistent once both are written, which commands_complete() guarantees in lockstep.
+void RegisterMap::refresh_command(const RegisterSpec& spec) noexcept {
+  const double v = decode(spec, raw_of(spec));
+  if (std::isfinite(v)) command_value_[static_cast<std::size_t>(spec.id)] = v;
+}
+
+}  // namespace cadmus::link

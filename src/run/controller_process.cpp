@@ -1,0 +1,112 @@
+#include "controller_process.hpp"
+
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <thread>
+
+#include "cadmus/error.hpp"
+
+extern char** environ;
+
+namespace cadmus::run {
+namespace {
+
+std::string substitute(std::string arg, const std::string& key, const std::string& value) {
+  for (auto pos = arg.find(key); pos != std::string::npos; pos = arg.find(key, pos + value.size())) {
+    arg.replace(pos, key.size(), value);
+  }
+  return arg;
+}
+
+// Polls waitpid for up to `seconds`; true when the child has exited.
+// argv[0] as given when it has a slash; else the first match on PATH; else the
+// reference controller's build folder, so a scenario can name the program
+// that this build made without anyone editing PATH.
+std::string locate(const std::string& program) {
+  if (program.find('/') != std::string::npos) return program;
+  if (const char* path = std::getenv("PATH")) {
+    std::string dirs = path;
+    for (std::size_t start = 0; start <= dirs.size();) {
+      const auto end = std::min(dirs.find(':', start), dirs.size());
+      const std::string candidate = dirs.substr(start, end - start) + "/" + program;
+      if (access(candidate.c_str(), X_OK) == 0) return candidate;
+      start = end + 1;
+    }
+  }
+  const std::string built = std::string(CADMUS_FIRMWARE_BIN_DIR) + "/" + program;
+  if (access(built.c_str(), X_OK) == 0) return built;
+  return program;
+}
+
+bool wait_for(pid_t pid, double seconds, int& status) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  do {
+    if (waitpid(pid, &status, WNOHANG) == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  } while (std::chrono::steady_clock::now() < end);
+  return false;
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exited with " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended";
+}
+
+}  // namespace
+
+ControllerProcess::ControllerProcess(std::vector<std::string> command, const std::string& device,
+                                     int port) {
+  if (command.empty()) throw Error(ErrorCode::invalid_argument, "controller command is empty");
+  for (auto& arg : command) {
+    arg = substitute(substitute(arg, "{device}", device), "{port}", std::to_string(port));
+  }
+  program_ = command[0];
+  command[0] = locate(command[0]);
+  std::vector<char*> argv;
+  for (auto& arg : command) argv.push_back(arg.data());
+  argv.push_back(nullptr);
+  if (const int rc = posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ); rc != 0) {
+    pid_ = -1;
+    throw Error(ErrorCode::invalid_argument,
+                "cannot start controller '" + program_ + "': " + std::strerror(rc));
+  }
+}
+
+ControllerProcess::~ControllerProcess() {
+  if (pid_ > 0) finish(0.5);
+}
+
+bool ControllerProcess::running() {
+  if (pid_ <= 0 || exited_) return false;
+  if (waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
+  return !exited_;
+}
+
+std::string ControllerProcess::finish(double timeout_s) {
+  if (pid_ <= 0) return "not running";
+  int status = status_;
+  std::string how;
+  if (exited_ || wait_for(pid_, timeout_s, status)) {
+    how = describe(status);
+  } else {
+    kill(pid_, SIGTERM);
+    if (!wait_for(pid_, 2.0, status)) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, &status, 0);
+    }
+    how = describe(status) + " after " + std::to_string(timeout_s) + " s";
+  }
+  pid_ = -1;
+  return how;
+}
+
+}  // namespace cadmus::run

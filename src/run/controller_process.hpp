@@ -1,0 +1,35 @@
+// A controller program Cadmus starts at the other end of the link, standing in
+// for the user's board (the reference controller, or a student's PC program).
+#pragma once
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace cadmus::run {
+
+class ControllerProcess {
+ public:
+  // Starts `command` (argv[0] searched on PATH) with {device} and {port}
+  // replaced. Throws cadmus::Error naming the program if it cannot start.
+  ControllerProcess(std::vector<std::string> command, const std::string& device, int port);
+  ~ControllerProcess();
+  ControllerProcess(const ControllerProcess&) = delete;
+  ControllerProcess& operator=(const ControllerProcess&) = delete;
+
+  // Waits up to timeout_s for it to exit, then SIGTERM, then SIGKILL.
+  // Returns a description: "exited with 0", "killed by signal 15 after 5 s".
+  std::string finish(double timeout_s);
+  // True while the program has not exited (reaps it, without waiting, if it has).
+  [[nodiscard]] bool running();
+  [[nodiscard]] const std::string& program() const noexcept { return program_; }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool exited_ = false;
+  std::string program_;
+};
+
+}  // namespace cadmus::run

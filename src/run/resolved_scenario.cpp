@@ -1,0 +1,290 @@
+// Binding a scenario's names to the plant, building its sources.
+#include "resolved_scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "cadmus/error.hpp"
+#include "cadmus/model/disturbance/csv_column.hpp"
+#include "cadmus/model/disturbance/float32_file.hpp"
+#include "cadmus/model/disturbance/function_source.hpp"
+#include "cadmus/model/disturbance/pulse_train.hpp"
+#include "cadmus/model/disturbance/random_source.hpp"
+#include "plantdef/names.hpp"
+
+namespace cadmus::run {
+namespace {
+
+using plant::Kind;
+using scenario::Comparison;
+using scenario::VariableRef;
+
+bool compare(double v, Comparison c, double t) noexcept {
+  switch (c) {
+    case Comparison::less: return v < t;
+    case Comparison::less_equal: return v <= t;
+    case Comparison::greater: return v > t;
+    case Comparison::greater_equal: return v >= t;
+    case Comparison::equal: return v == t;
+    case Comparison::not_equal: return v != t;
+  }
+  return false;
+}
+
+class Resolver {
+ public:
+  Resolver(const scenario::ScenarioSpec& spec, plant::Plant& plant, plantdef::Diagnostics& d)
+      : spec_(spec), plant_(plant), d_(d) {}
+
+  std::optional<ResolvedScenario> run();
+
+ private:
+  std::optional<plant::Handle> lookup(const VariableRef& v, std::vector<Kind> kinds,
+                                      const std::string& role);
+  void overrides();
+  void registers(ResolvedScenario& r);
+  void disturbances(ResolvedScenario& r);
+  std::unique_ptr<model::DisturbanceSource> source(const scenario::DisturbanceBinding& b);
+  std::optional<ConditionCheck> condition(const scenario::Condition& c);
+  void events(ResolvedScenario& r);
+  void record(ResolvedScenario& r);
+
+  const scenario::ScenarioSpec& spec_;
+  plant::Plant& plant_;
+  plantdef::Diagnostics& d_;
+};
+
+std::string kinds_text(const std::vector<Kind>& kinds) {
+  std::string s;
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    s += (i == 0 ? "" : i + 1 == kinds.size() ? " or " : ", ") + std::string(plant::to_string(kinds[i]));
+  }
+  return s;
+}
+
+std::optional<plant::Handle> Resolver::lookup(const VariableRef& v, std::vector<Kind> kinds,
+                                              const std::string& role) {
+  std::vector<std::string> names;
+  for (const auto& info : plant_.variables()) names.push_back(info.name);
+  const auto it = std::find(names.begin(), names.end(), v.name);
+  if (it == names.end()) {
+    std::string message = role + ": plant '" + std::string(plant_.name()) + "' has no variable '" +
+                          v.name + "'";
+    if (const auto hint = plantdef::closest(v.name, names); !hint.empty()) {
+      message += " (did you mean '" + hint + "'?)";
+    }
+    d_.error(v.where, message);
+    return std::nullopt;
+  }
+  const auto index = static_cast<std::size_t>(it - names.begin());
+  const auto& info = plant_.variables()[index];
+  if (!kinds.empty() && std::find(kinds.begin(), kinds.end(), info.kind) == kinds.end()) {
+    d_.error(v.where, role + ": '" + v.name + "' is a " + std::string(plant::to_string(info.kind)) +
+                          "; it must be a " + kinds_text(kinds));
+    return std::nullopt;
+  }
+  if (v.element >= info.length) {
+    d_.error(v.where, role + ": '" + v.name + "' has " + std::to_string(info.length) +
+                          " elements; there is no element " + std::to_string(v.element));
+    return std::nullopt;
+  }
+  return plant_.handle(index, v.element);
+}
+
+void Resolver::overrides() {
+  const std::pair<const std::vector<scenario::Override>*, std::vector<Kind>> sections[] = {
+      {&spec_.parameters, {Kind::parameter}},
+      {&spec_.initial, {Kind::state, Kind::variable}},
+      {&spec_.inputs, {Kind::input}}};
+  for (const auto& [list, kinds] : sections) {
+    for (const auto& o : *list) {
+      if (auto h = lookup(o.variable, kinds, "override")) h->set(o.value);
+    }
+  }
+}
+
+void Resolver::registers(ResolvedScenario& r) {
+  for (const auto& b : spec_.link.registers) {
+    const bool command = b.spec.direction == link::Direction::command;
+    const auto h = command ? lookup(b.variable, {Kind::input, Kind::parameter, Kind::disturbance},
+                                    "register " + std::to_string(b.spec.id))
+                           : lookup(b.variable, {}, "register " + std::to_string(b.spec.id));
+    if (!h) continue;
+    if (b.encoder_pulses_per_rev > 0.0 && b.spec.encoding != link::Encoding::counter) {
+      d_.error(b.where, "register " + std::to_string(b.spec.id) +
+                            ": an encoder's counts need encoding counter");
+      continue;
+    }
+    if (b.encoder_pulses_per_rev > 0.0 && command) {
+      d_.error(b.where, "register " + std::to_string(b.spec.id) + ": an encoder is a sensor");
+      continue;
+    }
+    if (command) {
+      r.commands.push_back({b.spec.id, *h});
+    } else {
+      SensorBinding s{b.spec.id, *h, 4.0 * b.encoder_pulses_per_rev / (2.0 * std::numbers::pi), {}, {}};
+      r.sensors.push_back(std::move(s));
+    }
+  }
+}
+
+std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::DisturbanceBinding& b) {
+  using scenario::SourceKind;
+  const double h = plant_.sample_time_s();
+  const std::filesystem::path file = std::filesystem::path(spec_.folder) / b.file;
+  model::RecordWindow window{b.start_sample, b.count > 0 ? std::optional<std::int64_t>(b.count) : std::nullopt,
+                             b.hold_last ? model::RecordEnd::hold_last : model::RecordEnd::repeat};
+  switch (b.kind) {
+    case SourceKind::constant: {
+      const double value = b.value;
+      auto f = [value](double) noexcept { return value; };
+      return std::make_unique<model::FunctionSource<decltype(f)>>(f, h);
+    }
+    case SourceKind::pulse:
+      return std::make_unique<model::PulseTrain>(
+          model::PulseTrainSpec{b.amplitude, b.period_s, b.duty, b.start_s}, h);
+    case SourceKind::random: {
+      model::RandomSpec r;
+      r.distribution = b.distribution == "normal" ? model::RandomDistribution::normal
+                       : b.distribution == "truncated_normal" ? model::RandomDistribution::truncated_normal
+                                                              : model::RandomDistribution::uniform;
+      r.mean = b.mean;
+      r.minimum = b.minimum;
+      r.maximum = b.maximum;
+      r.standard_deviation = b.standard_deviation;
+      r.seed = spec_.seed;
+      r.stream = b.stream;
+      return std::make_unique<model::RandomSource>(r, h);
+    }
+    case SourceKind::float32_file:
+      return std::make_unique<model::RecordedSource>(model::load_float32_source(file, window, h));
+    case SourceKind::csv_column: {
+      model::CsvColumn column = b.column;
+      if (!b.column.empty() && b.column.find_first_not_of("0123456789") == std::string::npos) {
+        column = static_cast<std::size_t>(std::stoul(b.column));
+      }
+      return std::make_unique<model::RecordedSource>(
+          model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h));
+    }
+  }
+  return nullptr;
+}
+
+void Resolver::disturbances(ResolvedScenario& r) {
+  for (const auto& b : spec_.disturbances) {
+    const auto h = lookup(b.variable, {Kind::disturbance, Kind::input}, "disturbance");
+    if (!h) continue;
+    try {
+      r.disturbances.push_back({*h, source(b), b.scale});
+    } catch (const Error& e) {
+      d_.error(b.variable.where, "disturbance '" + b.variable.text() + "': " + e.what());
+    }
+  }
+}
+
+std::optional<ConditionCheck> Resolver::condition(const scenario::Condition& c) {
+  const auto h = lookup(c.variable, {}, "condition '" + c.text + "'");
+  if (!h) return std::nullopt;
+  return ConditionCheck{*h, c.comparison, c.value, c.text};
+}
+
+void Resolver::events(ResolvedScenario& r) {
+  const double h = plant_.sample_time_s();
+  for (const auto& e : spec_.events) {
+    ScheduledEvent ev;
+    ev.text = e.text;
+    // The step starting at or after `at`, robust to decimal times in binary.
+    if (e.at_s) ev.at_step = static_cast<std::int64_t>(std::ceil(*e.at_s / h - 1e-6));
+    if (e.when) ev.when = condition(*e.when);
+    for (const auto& a : e.actions) {
+      ResolvedAction ra{a.kind, {}, 0, a.fault, a.value};
+      using scenario::ActionKind;
+      if (a.kind == ActionKind::set || a.kind == ActionKind::offset) {
+        const auto kinds = a.kind == ActionKind::set
+                               ? std::vector<Kind>{Kind::parameter, Kind::state, Kind::variable, Kind::input}
+                               : std::vector<Kind>{Kind::state, Kind::variable, Kind::parameter};
+        const auto t = lookup(a.variable, kinds, "event");
+        if (!t) continue;
+        ra.target = *t;
+      } else if (a.kind == ActionKind::scale_disturbance) {
+        const auto it = std::find_if(spec_.disturbances.begin(), spec_.disturbances.end(),
+                                     [&](const auto& b) { return b.variable.text() == a.variable.text(); });
+        if (it == spec_.disturbances.end()) {
+          d_.error(a.variable.where, "event: '" + a.variable.text() +
+                                         "' has no disturbance source in this scenario to scale");
+          continue;
+        }
+        ra.index = static_cast<std::size_t>(it - spec_.disturbances.begin());
+      } else {
+        const auto it = std::find_if(r.sensors.begin(), r.sensors.end(),
+                                     [&](const auto& s) { return s.register_id == a.register_id; });
+        if (it == r.sensors.end()) {
+          d_.error(e.where, "event: register " + std::to_string(a.register_id) +
+                                " is not a sensor register of this scenario");
+          continue;
+        }
+        ra.index = static_cast<std::size_t>(it - r.sensors.begin());
+      }
+      ev.actions.push_back(ra);
+    }
+    r.events.push_back(std::move(ev));
+  }
+}
+
+void Resolver::record(ResolvedScenario& r) {
+  if (spec_.record.file.empty()) return;
+  if (spec_.record.variables.empty()) {
+    for (std::size_t i = 0; i < plant_.variables().size(); ++i) {
+      const auto& v = plant_.variables()[i];
+      if (v.kind == Kind::constant) continue;
+      for (std::size_t e = 0; e < v.length; ++e) {
+        r.record.push_back({v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]",
+                            plant_.handle(i, e)});
+      }
+    }
+    return;
+  }
+  for (const auto& v : spec_.record.variables) {
+    if (auto h = lookup(v, {}, "record")) r.record.push_back({v.text(), *h});
+  }
+}
+
+std::optional<ResolvedScenario> Resolver::run() {
+  ResolvedScenario r;
+  overrides();
+  registers(r);
+  disturbances(r);
+  for (const auto& c : spec_.stop_when) {
+    if (auto check = condition(c)) r.stop_when.push_back(*check);
+  }
+  events(r);
+  record(r);
+  for (auto& s : r.sensors) {  // each sensor's noise is its own reproducible stream
+    model::RandomSpec noise;
+    noise.distribution = model::RandomDistribution::normal;
+    noise.mean = 0.0;
+    noise.standard_deviation = 1.0;
+    noise.seed = spec_.seed;
+    noise.stream = 1'000'000 + static_cast<std::uint64_t>(s.register_id);
+    s.noise = std::make_unique<model::RandomSource>(noise, plant_.sample_time_s());
+  }
+  if (spec_.duration_s > 0.0) {
+    r.duration_steps = std::llround(spec_.duration_s / plant_.sample_time_s());
+  }
+  if (!d_.empty()) return std::nullopt;
+  return r;
+}
+
+}  // namespace
+
+bool ConditionCheck::holds() const noexcept { return compare(value.get(), comparison, threshold); }
+
+std::optional<ResolvedScenario> resolve_scenario(const scenario::ScenarioSpec& spec,
+                                                 plant::Plant& plant,
+                                                 plantdef::Diagnostics& diagnostics) {
+  return Resolver(spec, plant, diagnostics).run();
+}
+
+}  // namespace cadmus::run

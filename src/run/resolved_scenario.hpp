@@ -1,0 +1,90 @@
+// A scenario bound to a loaded plant: every name resolved to a handle, every
+// disturbance source built, every event scheduled, before the run starts. A
+// name that does not exist, or of the wrong kind, is reported with the
+// scenario file's line and column; nothing is looked up during the run.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cadmus/model/disturbance/disturbance_source.hpp"
+#include "cadmus/plant/plant.hpp"
+#include "scenario/scenario_spec.hpp"
+
+namespace cadmus::run {
+
+struct CommandBinding {
+  int register_id;
+  plant::Handle input;
+};
+
+struct SensorState {
+  scenario::SensorFault fault = scenario::SensorFault::none;
+  double value = 0.0;   // bias, gain or noise standard deviation
+  double frozen = 0.0;  // the value held by a frozen sensor
+  double last = 0.0;    // the last value published, which a freeze holds
+};
+
+struct SensorBinding {
+  int register_id;
+  plant::Handle source;
+  double counts_per_rad = 0.0;  // > 0: an encoder's counts of an angle
+  SensorState state;
+  std::unique_ptr<model::DisturbanceSource> noise;  // unit normal, its own stream
+};
+
+struct DisturbanceFeed {
+  plant::Handle target;
+  std::unique_ptr<model::DisturbanceSource> source;
+  double scale = 1.0;  // the scenario's, times any event's
+};
+
+struct ConditionCheck {
+  plant::Handle value;
+  scenario::Comparison comparison;
+  double threshold;
+  std::string text;
+  [[nodiscard]] bool holds() const noexcept;
+};
+
+struct ResolvedAction {
+  scenario::ActionKind kind;
+  plant::Handle target;          // set, offset
+  std::size_t index = 0;         // scale: the disturbance feed; fault: the sensor binding
+  scenario::SensorFault fault = scenario::SensorFault::none;
+  double value = 0.0;
+};
+
+struct ScheduledEvent {
+  std::optional<std::int64_t> at_step;  // fires before the step that starts at or after `at`
+  std::optional<ConditionCheck> when;   // or before the first step where it holds
+  std::vector<ResolvedAction> actions;
+  std::string text;
+  bool fired = false;
+};
+
+struct RecordColumn {
+  std::string header;
+  plant::Handle value;
+};
+
+struct ResolvedScenario {
+  std::vector<CommandBinding> commands;
+  std::vector<SensorBinding> sensors;
+  std::vector<DisturbanceFeed> disturbances;
+  std::vector<ScheduledEvent> events;
+  std::vector<ConditionCheck> stop_when;
+  std::vector<RecordColumn> record;
+  std::int64_t duration_steps = 0;  // 0: until a stop condition or the controller ends it
+};
+
+// Binds `spec` to `plant`; problems go to `diagnostics` (file:line:column of
+// the scenario). Applies the parameter, initial-state and input overrides.
+std::optional<ResolvedScenario> resolve_scenario(const scenario::ScenarioSpec& spec,
+                                                 plant::Plant& plant,
+                                                 plantdef::Diagnostics& diagnostics);
+
+}  // namespace cadmus::run

@@ -1,0 +1,525 @@
+// scenario.yaml -> ScenarioSpec, with the plant parser's YAML helpers.
+#include "parse_scenario.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "plantdef/yaml_reader.hpp"
+
+namespace cadmus::scenario {
+namespace {
+
+using link::Direction;
+using link::Encoding;
+using plantdef::YamlReader;
+
+const std::vector<std::string> top_fields = {
+    "plant", "description", "parameters", "initial", "inputs", "clock", "link", "registers",
+    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller"};
+
+class Parser : private YamlReader {
+ public:
+  Parser(std::vector<std::string> lines, plantdef::Diagnostics& d) : YamlReader(std::move(lines), d) {}
+  void parse(const YAML::Node& root, ScenarioSpec& s);
+
+ private:
+  std::optional<VariableRef> variable(const YAML::Node& n, const std::string& what);
+  void overrides(const YAML::Node& n, const std::string& what, std::vector<Override>& out);
+  void clock(const YAML::Node& n, ClockSpec& c);
+  void link(const YAML::Node& n, LinkSpec& l);
+  void registers(const YAML::Node& n, LinkSpec& l);
+  std::optional<RegisterBinding> register_binding(const YAML::Node& key, const YAML::Node& value);
+  void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
+  void source_fields(const YAML::Node& v, DisturbanceBinding& d);
+  std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
+  void events(const YAML::Node& n, std::vector<Event>& out);
+  void actions(const YAML::Node& e, Event& ev);
+  void record(const YAML::Node& n, RecordSpec& r);
+  void controller(const YAML::Node& n, ScenarioSpec& s);
+  std::optional<std::int64_t> integer(const YAML::Node& n, const std::string& what);
+  template <class T>
+  void choose(const YAML::Node& n, const std::string& what,
+              const std::vector<std::pair<std::string, T>>& options, T& out);
+};
+
+// "name" or "name[3]".
+std::optional<VariableRef> Parser::variable(const YAML::Node& n, const std::string& what) {
+  const auto text = scalar(n, what);
+  if (!text) return std::nullopt;
+  VariableRef v{*text, 0, at(n)};
+  if (const auto open = text->find('['); open != std::string::npos) {
+    const auto close = text->find(']', open);
+    const std::string index = text->substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
+    if (close != text->size() - 1 || index.empty() ||
+        index.find_first_not_of("0123456789") != std::string::npos) {
+      error(n, what + " '" + *text + "' must be a name or name[index]");
+      return std::nullopt;
+    }
+    v.name = text->substr(0, open);
+    v.element = std::stoul(index);
+    v.indexed = true;
+  }
+  return v;
+}
+
+std::optional<std::int64_t> Parser::integer(const YAML::Node& n, const std::string& what) {
+  const auto v = number(n, what);
+  if (!v) return std::nullopt;
+  if (*v != std::floor(*v) || std::abs(*v) > 9007199254740992.0) {
+    error(n, what + " must be a whole number, got " + n.Scalar());
+    return std::nullopt;
+  }
+  return static_cast<std::int64_t>(*v);
+}
+
+template <class T>
+void Parser::choose(const YAML::Node& n, const std::string& what,
+                    const std::vector<std::pair<std::string, T>>& options, T& out) {
+  const auto text = scalar(n, what);
+  if (!text) return;
+  std::string names;
+  for (const auto& [name, value] : options) {
+    if (name == *text) {
+      out = value;
+      return;
+    }
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  error(n, "unknown " + what + " '" + *text + "'; one of " + names);
+}
+
+void Parser::overrides(const YAML::Node& n, const std::string& what, std::vector<Override>& out) {
+  if (!expect_map(n, what)) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const auto v = variable(it->first, "a name in " + what);
+    const auto value = number(it->second, what + " value for '" + it->first.Scalar() + "'");
+    if (v && value) out.push_back({*v, *value});
+  }
+}
+
+void Parser::clock(const YAML::Node& n, ClockSpec& c) {
+  c.where = at(n);
+  if (n.IsScalar()) {  // `clock: lockstep`
+    choose<ClockMode>(n, "clock mode",
+                      {{"offline", ClockMode::offline}, {"realtime", ClockMode::realtime},
+                       {"scaled", ClockMode::scaled}, {"lockstep", ClockMode::lockstep}},
+                      c.mode);
+    return;
+  }
+  if (!expect_map(n, "clock")) return;
+  check_fields(n, {"mode", "factor", "stall_timeout", "priority", "cpu", "overrun"}, "clock");
+  if (const auto m = n["mode"]) {
+    choose<ClockMode>(m, "clock mode",
+                      {{"offline", ClockMode::offline}, {"realtime", ClockMode::realtime},
+                       {"scaled", ClockMode::scaled}, {"lockstep", ClockMode::lockstep}},
+                      c.mode);
+  } else {
+    error(n, "clock needs 'mode': offline, realtime, scaled or lockstep");
+  }
+  if (const auto f = n["factor"]) {
+    c.factor = number(f, "clock factor").value_or(1.0);
+    if (!(c.factor > 0.0) || !std::isfinite(c.factor)) {
+      error(f, "clock factor must be positive (simulated seconds per wall second)");
+    }
+  }
+  if (const auto s = n["stall_timeout"]) {
+    c.stall_timeout_s = number(s, "stall timeout").value_or(2.0);
+    if (!(c.stall_timeout_s > 0.0)) error(s, "stall timeout must be a positive time in seconds");
+  }
+  if (const auto p = n["priority"]) {
+    c.priority = static_cast<int>(integer(p, "priority").value_or(0));
+    if (c.priority < 0 || c.priority > 99) error(p, "priority must be 1 to 99 (SCHED_FIFO), or 0");
+  }
+  if (const auto cpu = n["cpu"]) c.cpu = static_cast<int>(integer(cpu, "cpu").value_or(-1));
+  if (const auto o = n["overrun"]) {
+    choose<OverrunPolicy>(o, "overrun policy",
+                          {{"skip", OverrunPolicy::skip}, {"catch_up", OverrunPolicy::catch_up}},
+                          c.overrun);
+  }
+}
+
+void Parser::link(const YAML::Node& n, LinkSpec& l) {
+  l.where = at(n);
+  if (!expect_map(n, "link")) return;
+  check_fields(n, {"transport", "device", "baud", "parity", "data_bits", "stop_bits", "bind",
+                   "port", "inter_byte_timeout"},
+               "link");
+  if (const auto t = n["transport"]) {
+    choose<Transport>(t, "transport",
+                      {{"serial", Transport::serial}, {"udp", Transport::udp}, {"none", Transport::none}},
+                      l.transport);
+  } else {
+    error(n, "link needs 'transport': serial, udp or none");
+  }
+  if (const auto d = n["device"]) l.device = scalar(d, "serial device").value_or("");
+  if (const auto b = n["baud"]) l.baud = static_cast<int>(integer(b, "baud").value_or(115200));
+  if (const auto p = n["parity"]) {
+    choose<char>(p, "parity", {{"none", 'N'}, {"even", 'E'}, {"odd", 'O'}, {"N", 'N'}, {"E", 'E'}, {"O", 'O'}},
+                 l.parity);
+  }
+  if (const auto b = n["data_bits"]) l.data_bits = static_cast<int>(integer(b, "data bits").value_or(8));
+  if (const auto s = n["stop_bits"]) l.stop_bits = static_cast<int>(integer(s, "stop bits").value_or(1));
+  if (const auto b = n["bind"]) l.bind_address = scalar(b, "bind address").value_or("127.0.0.1");
+  if (const auto p = n["port"]) {
+    l.port = static_cast<int>(integer(p, "port").value_or(5600));
+    if (l.port < 0 || l.port > 65535) error(p, "port must be 0 (any free port) to 65535");
+  }
+  if (const auto t = n["inter_byte_timeout"]) {
+    l.inter_byte_timeout_s = number(t, "inter-byte timeout").value_or(0.05);
+  }
+  if (l.transport == Transport::serial && l.device.empty()) {
+    error(n, "a serial link needs 'device': a path such as /dev/ttyUSB0, or pty");
+  }
+}
+
+std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
+                                                        const YAML::Node& value) {
+  RegisterBinding r;
+  r.where = at(key);
+  const auto id = integer(key, "register number");
+  if (!id) return std::nullopt;
+  r.spec.id = static_cast<int>(*id);
+  const std::string context = "register " + key.Scalar();
+  if (!value.IsMap()) {
+    error(value, context + " must be a mapping with direction, encoding and variable");
+    return std::nullopt;
+  }
+  check_fields(value, {"direction", "encoding", "offset", "scale", "variable", "encoder", "name"},
+               context);
+  if (const auto d = value["direction"]) {
+    choose<Direction>(d, "direction", {{"command", Direction::command}, {"sensor", Direction::sensor}},
+                      r.spec.direction);
+  } else {
+    error(key, context + " needs 'direction': command or sensor");
+  }
+  if (const auto e = value["encoding"]) {
+    choose<Encoding>(e, "encoding",
+                     {{"unsigned", Encoding::unsigned_offset}, {"signed", Encoding::signed_scaled},
+                      {"counter", Encoding::counter}, {"float32", Encoding::float32}},
+                     r.spec.encoding);
+  } else {
+    error(key, context + " needs 'encoding': unsigned, signed, counter or float32");
+  }
+  if (const auto o = value["offset"]) r.spec.offset = number(o, "offset of " + context).value_or(0.0);
+  if (const auto s = value["scale"]) r.spec.scale = number(s, "scale of " + context).value_or(1.0);
+  if (const auto v = value["variable"]) {
+    if (auto ref = variable(v, "variable of " + context)) r.variable = *ref;
+  } else {
+    error(key, context + " needs 'variable', the plant variable it carries");
+  }
+  if (const auto enc = value["encoder"]) {
+    if (expect_map(enc, "encoder of " + context)) {
+      check_fields(enc, {"pulses_per_rev"}, "encoder of " + context);
+      if (const auto p = enc["pulses_per_rev"]) {
+        r.encoder_pulses_per_rev = number(p, "pulses per revolution").value_or(0.0);
+        if (!(r.encoder_pulses_per_rev > 0.0)) error(p, "pulses per revolution must be positive");
+      } else {
+        error(enc, "encoder needs 'pulses_per_rev'");
+      }
+    }
+  }
+  r.spec.name = value["name"] ? value["name"].Scalar() : r.variable.text();
+  return r;
+}
+
+void Parser::registers(const YAML::Node& n, LinkSpec& l) {
+  if (!expect_map(n, "registers")) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    if (auto r = register_binding(it->first, it->second)) l.registers.push_back(*r);
+  }
+}
+
+void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
+  const std::string context = "disturbance '" + d.variable.text() + "'";
+  auto num = [&](const char* field, double& out) {
+    if (const auto f = v[field]) out = number(f, std::string(field) + " of " + context).value_or(out);
+  };
+  const auto source = v["source"];
+  if (!source) {
+    error(v, context + " needs 'source': constant, pulse, random, float32 or csv");
+    return;
+  }
+  choose<SourceKind>(source, "disturbance source",
+                     {{"constant", SourceKind::constant}, {"pulse", SourceKind::pulse},
+                      {"random", SourceKind::random}, {"float32", SourceKind::float32_file},
+                      {"csv", SourceKind::csv_column}},
+                     d.kind);
+  static const std::vector<std::string> common = {"source", "scale"};
+  std::vector<std::string> allowed = common;
+  switch (d.kind) {
+    case SourceKind::constant: allowed.insert(allowed.end(), {"value"}); break;
+    case SourceKind::pulse: allowed.insert(allowed.end(), {"amplitude", "period", "duty", "start"}); break;
+    case SourceKind::random:
+      allowed.insert(allowed.end(), {"distribution", "mean", "min", "max", "std", "stream"});
+      break;
+    case SourceKind::float32_file:
+      allowed.insert(allowed.end(), {"file", "start_sample", "count", "end"});
+      break;
+    case SourceKind::csv_column:
+      allowed.insert(allowed.end(), {"file", "column", "header", "delimiter", "decimal",
+                                     "start_sample", "count", "end"});
+      break;
+  }
+  check_fields(v, allowed, context);
+  num("scale", d.scale);
+  num("value", d.value);
+  num("amplitude", d.amplitude);
+  num("period", d.period_s);
+  num("duty", d.duty);
+  num("start", d.start_s);
+  num("mean", d.mean);
+  num("min", d.minimum);
+  num("max", d.maximum);
+  num("std", d.standard_deviation);
+  if (const auto s = v["stream"]) d.stream = static_cast<std::uint64_t>(integer(s, "stream").value_or(0));
+  if (const auto f = v["distribution"]) {
+    choose<std::string>(f, "distribution",
+                        {{"uniform", "uniform"}, {"normal", "normal"}, {"truncated_normal", "truncated_normal"}},
+                        d.distribution);
+  }
+  if (const auto f = v["file"]) d.file = scalar(f, "file of " + context).value_or("");
+  if ((d.kind == SourceKind::float32_file || d.kind == SourceKind::csv_column) && d.file.empty()) {
+    error(v, context + " needs 'file'");
+  }
+  if (const auto c = v["column"]) d.column = scalar(c, "column of " + context).value_or("");
+  if (d.kind == SourceKind::csv_column && d.column.empty()) error(v, context + " needs 'column'");
+  if (const auto h = v["header"]) d.header = scalar(h, "header").value_or("true") != "false";
+  if (const auto c = v["delimiter"]) d.delimiter = scalar(c, "delimiter").value_or(",").c_str()[0];
+  if (const auto c = v["decimal"]) d.decimal = scalar(c, "decimal separator").value_or(".").c_str()[0];
+  if (const auto s = v["start_sample"]) d.start_sample = integer(s, "start sample").value_or(0);
+  if (const auto c = v["count"]) d.count = integer(c, "count").value_or(0);
+  if (const auto e = v["end"]) {
+    choose<bool>(e, "end of record", {{"repeat", false}, {"hold", true}}, d.hold_last);
+  }
+}
+
+void Parser::disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out) {
+  if (!expect_map(n, "disturbances")) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    DisturbanceBinding d;
+    const auto v = variable(it->first, "a disturbance");
+    if (!v) continue;
+    d.variable = *v;
+    if (it->second.IsScalar()) {  // `load_torque: 2.5`, a constant
+      d.value = number(it->second, "disturbance value").value_or(0.0);
+    } else if (expect_map(it->second, "disturbance '" + v->text() + "'")) {
+      source_fields(it->second, d);
+    }
+    out.push_back(d);
+  }
+}
+
+// "omega > 800", "theta[1] <= -0.5".
+std::optional<Condition> Parser::condition(const YAML::Node& n, const std::string& what) {
+  const auto text = scalar(n, what);
+  if (!text) return std::nullopt;
+  static const std::vector<std::pair<std::string, Comparison>> ops = {
+      {"<=", Comparison::less_equal}, {">=", Comparison::greater_equal}, {"==", Comparison::equal},
+      {"!=", Comparison::not_equal},  {"<", Comparison::less},           {">", Comparison::greater}};
+  for (const auto& [op, comparison] : ops) {
+    const auto pos = text->find(op);
+    if (pos == std::string::npos) continue;
+    auto trim = [](std::string s) {
+      s.erase(0, s.find_first_not_of(' '));
+      s.erase(s.find_last_not_of(' ') + 1);
+      return s;
+    };
+    YAML::Node name_node(trim(text->substr(0, pos)));
+    const std::string value_text = trim(text->substr(pos + op.size()));
+    char* end = nullptr;
+    const double value = std::strtod(value_text.c_str(), &end);
+    if (value_text.empty() || *end != '\0' || !std::isfinite(value)) break;
+    Condition c;
+    c.variable = {name_node.Scalar(), 0, at(n)};
+    if (const auto open = c.variable.name.find('['); open != std::string::npos) {
+      c.variable.element = std::strtoul(c.variable.name.c_str() + open + 1, nullptr, 10);
+      c.variable.name.resize(open);
+      c.variable.indexed = true;
+    }
+    c.comparison = comparison;
+    c.value = value;
+    c.text = *text;
+    return c;
+  }
+  error(n, what + " '" + *text + "' must read 'name OP number' with OP one of < <= > >= == !=");
+  return std::nullopt;
+}
+
+void Parser::actions(const YAML::Node& e, Event& ev) {
+  auto each = [&](const char* field, ActionKind kind) {
+    const auto m = e[field];
+    if (!m || !expect_map(m, std::string(field) + " of an event")) return;
+    for (auto it = m.begin(); it != m.end(); ++it) {
+      const auto v = variable(it->first, std::string("a name to ") + field);
+      const auto value = number(it->second, std::string(field) + " value");
+      if (v && value) ev.actions.push_back({kind, *v, -1, SensorFault::none, *value});
+    }
+  };
+  each("set", ActionKind::set);
+  each("offset", ActionKind::offset);
+  each("scale", ActionKind::scale_disturbance);
+  if (const auto f = e["fault"]) {
+    if (expect_map(f, "fault")) {
+      check_fields(f, {"register", "kind", "value"}, "fault");
+      Action a;
+      a.kind = ActionKind::sensor_fault;
+      if (const auto r = f["register"]) a.register_id = static_cast<int>(integer(r, "fault register").value_or(-1));
+      else error(f, "a fault needs 'register', the sensor register it falsifies");
+      if (const auto k = f["kind"]) {
+        choose<SensorFault>(k, "fault kind",
+                            {{"bias", SensorFault::bias}, {"gain", SensorFault::gain},
+                             {"frozen", SensorFault::frozen}, {"noise", SensorFault::noise},
+                             {"none", SensorFault::none}},
+                            a.fault);
+        if (a.fault == SensorFault::none) a.kind = ActionKind::clear_fault;
+      } else {
+        error(f, "a fault needs 'kind': bias, gain, frozen, noise or none");
+      }
+      if (const auto v = f["value"]) a.value = number(v, "fault value").value_or(0.0);
+      ev.actions.push_back(a);
+    }
+  }
+  if (ev.actions.empty()) error(e, "an event needs something to do: set, offset, scale or fault");
+}
+
+void Parser::events(const YAML::Node& n, std::vector<Event>& out) {
+  if (n.IsNull()) return;
+  if (!n.IsSequence()) {
+    error(n, "events must be a list of {at: time or when: condition, and set/offset/scale/fault}");
+    return;
+  }
+  for (const auto& e : n) {
+    Event ev;
+    ev.where = at(e);
+    if (!expect_map(e, "an event")) continue;
+    check_fields(e, {"at", "when", "set", "offset", "scale", "fault", "note"}, "an event");
+    if (const auto a = e["at"]) ev.at_s = number(a, "event time");
+    if (const auto w = e["when"]) ev.when = condition(w, "event condition");
+    if (!e["at"] && !e["when"]) error(e, "an event needs 'at' (a time in s) or 'when' (a condition)");
+    actions(e, ev);
+    ev.text = e["note"] ? e["note"].Scalar() : YAML::Dump(e);
+    for (auto& c : ev.text) {
+      if (c == '\n' || c == '"') c = ' ';
+    }
+    out.push_back(ev);
+  }
+}
+
+void Parser::record(const YAML::Node& n, RecordSpec& r) {
+  if (n.IsScalar()) {
+    r.file = n.Scalar();
+    return;
+  }
+  if (!expect_map(n, "record")) return;
+  check_fields(n, {"file", "every", "variables"}, "record");
+  if (const auto f = n["file"]) r.file = scalar(f, "record file").value_or("");
+  if (const auto e = n["every"]) {
+    r.every = static_cast<int>(integer(e, "record every").value_or(1));
+    if (r.every < 1) error(e, "record every must be at least 1 (every step)");
+  }
+  if (const auto v = n["variables"]) {
+    if (!v.IsSequence()) {
+      error(v, "record variables must be a list of names");
+    } else {
+      for (const auto& item : v) {
+        if (auto ref = variable(item, "a recorded variable")) r.variables.push_back(*ref);
+      }
+    }
+  }
+}
+
+void Parser::controller(const YAML::Node& n, ScenarioSpec& s) {
+  ControllerSpec c;
+  c.where = at(n);
+  if (!expect_map(n, "controller")) return;
+  check_fields(n, {"command", "exit_timeout"}, "controller");
+  const auto cmd = n["command"];
+  if (!cmd || !cmd.IsSequence() || cmd.size() == 0) {
+    error(cmd ? cmd : n, "controller needs 'command', a list: [program, arg, ...]");
+    return;
+  }
+  for (const auto& a : cmd) c.command.push_back(scalar(a, "a controller argument").value_or(""));
+  if (const auto t = n["exit_timeout"]) c.exit_timeout_s = number(t, "exit timeout").value_or(5.0);
+  s.controller = c;
+}
+
+void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
+  if (!root.IsMap()) {
+    error(root, "a scenario file must be a mapping with plant, clock, link, ...");
+    return;
+  }
+  check_fields(root, top_fields, "the scenario");
+  if (const auto p = root["plant"]) {
+    s.plant_at = at(p);
+    s.plant_file = scalar(p, "plant").value_or("");
+  } else {
+    error(root, "the scenario needs 'plant', the plant file it runs");
+  }
+  if (const auto d = root["description"]) s.description = scalar(d, "description").value_or("");
+  if (const auto n = root["parameters"]) overrides(n, "parameters", s.parameters);
+  if (const auto n = root["initial"]) overrides(n, "initial", s.initial);
+  if (const auto n = root["inputs"]) overrides(n, "inputs", s.inputs);
+  if (const auto n = root["clock"]) clock(n, s.clock);
+  if (const auto n = root["link"]) link(n, s.link);
+  if (const auto n = root["registers"]) registers(n, s.link);
+  if (const auto n = root["disturbances"]) disturbances(n, s.disturbances);
+  if (const auto n = root["duration"]) {
+    s.duration_at = at(n);
+    s.duration_s = number(n, "duration").value_or(0.0);
+    if (!(s.duration_s > 0.0) || !std::isfinite(s.duration_s)) {
+      error(n, "duration must be a positive time in seconds");
+    }
+  }
+  if (const auto n = root["stop_when"]) {
+    if (n.IsSequence()) {
+      for (const auto& c : n) {
+        if (auto cond = condition(c, "stop condition")) s.stop_when.push_back(*cond);
+      }
+    } else if (auto cond = condition(n, "stop condition")) {
+      s.stop_when.push_back(*cond);
+    }
+  }
+  if (!root["duration"] && !root["stop_when"] && s.clock.mode != ClockMode::lockstep) {
+    error(root, "the scenario needs 'duration' or 'stop_when' (only a lockstep run may end on "
+                "its controller alone)");
+  }
+  if (const auto n = root["record"]) record(n, s.record);
+  if (const auto n = root["seed"]) s.seed = static_cast<std::uint64_t>(integer(n, "seed").value_or(1));
+  if (const auto n = root["events"]) events(n, s.events);
+  if (const auto n = root["controller"]) controller(n, s);
+  if (!s.link.registers.empty() && s.link.transport == Transport::none) {
+    error(root["registers"], "registers need a link: add link: {transport: serial or udp, ...}");
+  }
+  if (s.clock.mode == ClockMode::lockstep && s.link.transport == Transport::none) {
+    error(root["clock"] ? root["clock"] : root,
+          "a lockstep clock needs a link: the controller is the timing master");
+  }
+}
+
+}  // namespace
+
+std::string VariableRef::text() const {
+  return indexed ? name + "[" + std::to_string(element) + "]" : name;
+}
+
+std::optional<ScenarioSpec> parse_scenario(const std::filesystem::path& file,
+                                           plantdef::Diagnostics& diagnostics) {
+  auto document = plantdef::load_yaml(file, "scenario file", diagnostics);
+  if (!document) return std::nullopt;
+  ScenarioSpec s;
+  s.file = file.string();
+  s.folder = file.parent_path().string();
+  Parser(std::move(document->lines), diagnostics).parse(document->root, s);
+  return s;
+}
+
+bool looks_like_scenario(const std::filesystem::path& file) {
+  try {
+    const auto root = YAML::LoadFile(file.string());
+    return root.IsMap() && root["plant"];
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+
+}  // namespace cadmus::scenario

@@ -1,0 +1,19 @@
+// Reading scenario.yaml into a ScenarioSpec, every problem reported as
+// file:line:column (docs/scenario-format.md). Names are not checked against
+// the plant here; resolve_scenario does that once the plant is loaded.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "scenario_spec.hpp"
+
+namespace cadmus::scenario {
+
+std::optional<ScenarioSpec> parse_scenario(const std::filesystem::path& file,
+                                           plantdef::Diagnostics& diagnostics);
+
+// True when the file's top level has a `plant:` field: a scenario, not a plant.
+bool looks_like_scenario(const std::filesystem::path& file);
+
+}  // namespace cadmus::scenario

@@ -1,0 +1,156 @@
+// A scenario as read from scenario.yaml: one test setup for a plant (SPEC
+// sections 7 and 10): overrides, clock, link and register map, disturbance
+// sources, events, stop condition, recording. Names are checked against the
+// plant later (resolve_scenario), so every item keeps where it was written.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cadmus/link/register_map.hpp"
+#include "plantdef/diagnostics.hpp"
+
+namespace cadmus::scenario {
+
+using plantdef::Location;
+
+enum class ClockMode { offline, realtime, scaled, lockstep };
+enum class OverrunPolicy { skip, catch_up };
+
+struct ClockSpec {
+  ClockMode mode = ClockMode::offline;
+  Location where;
+  double factor = 1.0;           // scaled: simulated seconds per wall second
+  double stall_timeout_s = 2.0;  // lockstep: wall seconds without a complete command set
+  int priority = 0;              // realtime/scaled: SCHED_FIFO priority, 0 = do not ask
+  int cpu = -1;                  // pin the executive thread to this CPU, -1 = do not
+  OverrunPolicy overrun = OverrunPolicy::skip;
+};
+
+// A plant variable and element, by name as written.
+struct VariableRef {
+  std::string name;
+  std::size_t element = 0;
+  Location where;
+  bool indexed = false;  // written as name[i]
+  [[nodiscard]] std::string text() const;
+};
+
+// A register and what it carries: a plant variable, or for a counter the
+// counts of an encoder emulator on a plant variable (an angle).
+struct RegisterBinding {
+  link::RegisterSpec spec;
+  VariableRef variable;
+  double encoder_pulses_per_rev = 0.0;  // > 0: counts of an encoder on `variable`
+  Location where;
+};
+
+enum class Transport { none, serial, udp };
+
+struct LinkSpec {
+  Transport transport = Transport::none;
+  Location where;
+  std::string device;  // serial: a path, or "pty" for a pty pair Cadmus creates
+  int baud = 115200;
+  char parity = 'N';
+  int data_bits = 8;
+  int stop_bits = 1;
+  std::string bind_address = "127.0.0.1";  // udp
+  int port = 5600;                         // udp; 0: any free port
+  double inter_byte_timeout_s = 0.05;      // serial; in simulated time when scaled
+  std::vector<RegisterBinding> registers;
+};
+
+enum class SourceKind { constant, pulse, random, float32_file, csv_column };
+
+struct DisturbanceBinding {
+  VariableRef variable;
+  SourceKind kind = SourceKind::constant;
+  double value = 0.0;  // constant
+  double amplitude = 0.0, period_s = 1.0, duty = 0.5, start_s = 0.0;  // pulse
+  std::string distribution = "uniform";                                // random
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double minimum = -std::numeric_limits<double>::infinity();
+  double maximum = std::numeric_limits<double>::infinity();
+  double standard_deviation = 0.0;
+  std::uint64_t stream = 0;
+  std::string file;  // float32 or csv, relative to the scenario's folder
+  std::string column;  // csv: a header name, or an index when numeric
+  bool header = true;
+  char delimiter = ',';
+  char decimal = '.';
+  std::int64_t start_sample = 0;
+  std::int64_t count = 0;  // 0: all
+  bool hold_last = false;  // else repeat
+  double scale = 1.0;      // every source's value is multiplied by this
+};
+
+enum class Comparison { less, less_equal, greater, greater_equal, equal, not_equal };
+
+struct Condition {
+  VariableRef variable;
+  Comparison comparison = Comparison::greater;
+  double value = 0.0;
+  std::string text;  // as written, for the log
+};
+
+enum class SensorFault { none, bias, gain, frozen, noise };
+
+enum class ActionKind { set, offset, scale_disturbance, sensor_fault, clear_fault };
+
+struct Action {
+  ActionKind kind = ActionKind::set;
+  VariableRef variable;  // set, offset, scale_disturbance
+  int register_id = -1;  // sensor_fault, clear_fault
+  SensorFault fault = SensorFault::none;
+  double value = 0.0;
+};
+
+struct Event {
+  Location where;
+  std::optional<double> at_s;
+  std::optional<Condition> when;
+  std::vector<Action> actions;
+  std::string text;  // for the log and the recording
+};
+
+struct Override {
+  VariableRef variable;
+  double value = 0.0;
+};
+
+struct RecordSpec {
+  std::string file;  // empty: no recording
+  int every = 1;
+  std::vector<VariableRef> variables;  // empty: all but constants
+};
+
+struct ControllerSpec {
+  std::vector<std::string> command;  // {device} and {port} are replaced
+  Location where;
+  double exit_timeout_s = 5.0;
+};
+
+struct ScenarioSpec {
+  std::string file;
+  std::string folder;  // relative paths are taken from here
+  std::string description;
+  std::string plant_file;
+  Location plant_at;
+  std::vector<Override> parameters, initial, inputs;
+  ClockSpec clock;
+  LinkSpec link;
+  std::vector<DisturbanceBinding> disturbances;
+  double duration_s = 0.0;
+  Location duration_at;
+  std::vector<Condition> stop_when;
+  RecordSpec record;
+  std::uint64_t seed = 1;
+  std::vector<Event> events;
+  std::optional<ControllerSpec> controller;
+};
+
+}  // namespace cadmus::scenario
