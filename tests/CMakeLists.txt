@@ -30,6 +30,12 @@ cadmus_test(test_generated_plant integration integration/test_generated_plant.cp
 target_include_directories(test_generated_plant PRIVATE ${PROJECT_SOURCE_DIR}/src
   ${PROJECT_SOURCE_DIR}/bench)
 
+cadmus_test(test_executive_runs integration integration/test_executive_runs.cpp)
+target_include_directories(test_executive_runs PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(test_executive_runs PRIVATE cadmus_fw)
+target_compile_definitions(test_executive_runs PRIVATE CADMUS_EXE="$<TARGET_FILE:cadmus>")
+add_dependencies(test_executive_runs cadmus cadmus_reference_controller)
+
 # Area tests: every tests/unit/<area>/test_<name>.cpp is its own binary, with the
 # library's internal headers (src/) on its include path.
 file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp

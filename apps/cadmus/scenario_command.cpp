@@ -224,7 +224,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   }
   std::unique_ptr<run::ControllerProcess> controller;
   if (spec->controller) {
-    controller = std::make_unique<run::ControllerProcess>(spec->controller->command, link.device, link.port);
+    controller = std::make_unique<run::ControllerProcess>(
+        spec->controller->command, link.device, link.port,
+        spec->folder.empty() ? std::string(".") : spec->folder);
   }
   install_signal_handlers();
   const auto warnings = run::prepare_realtime(spec->clock);

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <thread>
 
 #include "cadmus/error.hpp"
@@ -64,17 +65,25 @@ std::string describe(int status) {
 }  // namespace
 
 ControllerProcess::ControllerProcess(std::vector<std::string> command, const std::string& device,
-                                     int port) {
+                                     int port, const std::string& folder) {
   if (command.empty()) throw Error(ErrorCode::invalid_argument, "controller command is empty");
   for (auto& arg : command) {
     arg = substitute(substitute(arg, "{device}", device), "{port}", std::to_string(port));
   }
   program_ = command[0];
   command[0] = locate(command[0]);
+  if (command[0].find('/') != std::string::npos && command[0][0] != '/') {
+    command[0] = (std::filesystem::current_path() / command[0]).string();  // before the chdir
+  }
   std::vector<char*> argv;
   for (auto& arg : command) argv.push_back(arg.data());
   argv.push_back(nullptr);
-  if (const int rc = posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ); rc != 0) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) {
     pid_ = -1;
     throw Error(ErrorCode::invalid_argument,
                 "cannot start controller '" + program_ + "': " + std::strerror(rc));

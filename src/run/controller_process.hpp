@@ -12,8 +12,10 @@ namespace cadmus::run {
 class ControllerProcess {
  public:
   // Starts `command` (argv[0] searched on PATH) with {device} and {port}
-  // replaced. Throws cadmus::Error naming the program if it cannot start.
-  ControllerProcess(std::vector<std::string> command, const std::string& device, int port);
+  // replaced, in `folder` (the scenario's, so its relative paths work from
+  // anywhere). Throws cadmus::Error naming the program if it cannot start.
+  ControllerProcess(std::vector<std::string> command, const std::string& device, int port,
+                    const std::string& folder);
   ~ControllerProcess();
   ControllerProcess(const ControllerProcess&) = delete;
   ControllerProcess& operator=(const ControllerProcess&) = delete;

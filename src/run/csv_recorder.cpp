@@ -40,7 +40,10 @@ void CsvRecorder::close() {
 
 void CsvRecorder::write_record(std::span<const double> record) {
   const std::size_t n = record.size() - 1;
-  for (std::size_t i = 0; i < n; ++i) fmt::print(file_, "{}{}", i ? "," : "", record[i]);
+  // Time is k h: ten significant digits show it as the decimal it stands for
+  // (1.001, not 1.0010000000000001); every other value is written in full.
+  fmt::print(file_, "{:.10g}", record[0]);
+  for (std::size_t i = 1; i < n; ++i) fmt::print(file_, ",{}", record[i]);
   const double event = record[n];
   if (event >= 0 && static_cast<std::size_t>(event) < event_texts_.size()) {
     fmt::print(file_, ",\"{}\"\n", event_texts_[static_cast<std::size_t>(event)]);

@@ -1,0 +1,216 @@
+// The executive over real links, judged against the same loop run in-process:
+// the spindle ramp closed by the reference controller's control law called
+// directly must equal, sample for sample, the runs over a pty pair and over
+// UDP on loopback (each through `cadmus run` with the reference controller
+// program at the link's far end). Also: a silent controller ends the run as
+// stalled with its recording complete; scripted events act at their step.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cadmus/link/link.hpp"
+#include "cadmus/link/register_map.hpp"
+#include "cadmus_fw/controller.h"
+#include "cadmus_fw/ctl_file.h"
+#include "plantdef/build_plant.hpp"
+#include "plantdef/parse_plant.hpp"
+#include "run/csv_recorder.hpp"
+#include "run/executive.hpp"
+#include "run/resolved_scenario.hpp"
+#include "scenario/parse_scenario.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path source_dir = CADMUS_SOURCE_DIR;
+const fs::path work_dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "executive-runs";
+
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// Runs `cadmus run SCENARIO --record OUT` in the scenario's folder; returns
+// the exit status and keeps the output for messages.
+int cadmus_run(const fs::path& scenario, const fs::path& out, std::string& output) {
+  const fs::path log = out.string() + ".log";
+  const std::string command = "cd '" + scenario.parent_path().string() + "' && CADMUS_CACHE_DIR='" +
+                              (work_dir / "cache").string() + "' '" + CADMUS_EXE + "' run '" +
+                              scenario.filename().string() + "' --record '" + out.string() +
+                              "' > '" + log.string() + "' 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  output = s.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// The controller's law with no transport: each poll is one controller cycle
+// on the register map itself, exactly what the program does over a link.
+class InProcessController final : public cadmus::link::Link {
+ public:
+  InProcessController(cadmus::link::RegisterMap& map, const cadmus_ctl_config& config) : map_(map) {
+    char message[256];
+    if (cadmus_ctl_init(&ctl_, &config, message, sizeof message) != 0) throw std::runtime_error(message);
+  }
+  cadmus::link::PollResult poll(std::chrono::nanoseconds) noexcept override {
+    if (!pending_) {
+      std::uint16_t sensors[26] = {}, commands[26] = {};
+      for (int r = 0; r < 26; ++r) sensors[r] = map_.peek_raw(r);
+      cadmus_ctl_cycle(&ctl_, sensors, commands);
+      for (std::uint8_t i = 0; i < ctl_.n_writes; ++i) {
+        map_.write_raw(ctl_.writes[i], commands[ctl_.writes[i]]);
+      }
+      pending_ = map_.commands_complete();
+    }
+    return pending_ ? cadmus::link::PollResult::step_requested : cadmus::link::PollResult::idle;
+  }
+  void stepped(std::uint64_t) noexcept override {
+    map_.clear_written();
+    pending_ = false;
+  }
+  void finish(int) noexcept override {}
+  [[nodiscard]] Counters counters() const noexcept override { return {}; }
+  [[nodiscard]] std::string describe() const override { return "in-process"; }
+
+ private:
+  cadmus::link::RegisterMap& map_;
+  cadmus_ctl ctl_{};
+  bool pending_ = false;
+};
+
+cadmus_ctl_config controller_config(const fs::path& conf) {
+  std::ifstream in(conf);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string body = text.str();
+  static cadmus_ctl_file file;  // sources are kept by pointer: keep the names alive
+  static std::string name;
+  name = conf.string();
+  char message[256];
+  cadmus_ctl_file_init(&file);
+  if (cadmus_ctl_file_parse(&file, name.c_str(), body.data(), body.size(), message, sizeof message) != 0 ||
+      cadmus_ctl_file_set(&file, "test", 1, "device=in-process", message, sizeof message) != 0 ||
+      cadmus_ctl_file_finish(&file, message, sizeof message) != 0) {
+    throw std::runtime_error(message);
+  }
+  return file.control;
+}
+
+// The scenario run by the library's executive with the in-process controller.
+void run_in_process(const fs::path& scenario_file, const fs::path& conf, const fs::path& out) {
+  cadmus::plantdef::Diagnostics d(scenario_file.string());
+  auto spec = cadmus::scenario::parse_scenario(scenario_file, d);
+  ASSERT_TRUE(spec && d.empty()) << d.format();
+  const fs::path plant_file = fs::path(spec->folder) / spec->plant_file;
+  cadmus::plantdef::PlantSpec plant_spec;
+  ASSERT_TRUE(cadmus::plantdef::check_plant(plant_file, d, plant_spec)) << d.format();
+  auto options = cadmus::plantdef::default_build_options();
+  options.cache_dir = work_dir / "cache";
+  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
+  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
+  ASSERT_TRUE(resolved) << d.format();
+  std::vector<cadmus::link::RegisterSpec> specs;
+  for (const auto& r : spec->link.registers) specs.push_back(r.spec);
+  cadmus::link::RegisterMap map(specs);
+  InProcessController controller(map, controller_config(conf));
+  std::vector<std::string> headers{"time_s"};
+  for (const auto& c : resolved->record) headers.push_back(c.header);
+  cadmus::run::CsvRecorder recorder(out, headers, {});
+  cadmus::run::ExecutiveOptions eo{spec->clock, nullptr, 1};
+  cadmus::run::Executive executive(plant, *resolved, &controller, &map, &recorder, eo);
+  const auto result = executive.run();
+  EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
+}
+
+class ExecutiveRuns : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { fs::create_directories(work_dir); }
+};
+
+TEST_F(ExecutiveRuns, PtyAndUdpRunsEqualTheInProcessLoopSampleForSample) {
+  const fs::path spindle = source_dir / "scenarios" / "spindle";
+  run_in_process(spindle / "scenario_lockstep_pty.yaml", spindle / "spindle_pid.conf",
+                 work_dir / "in_process.csv");
+  std::string output;
+  ASSERT_EQ(cadmus_run(spindle / "scenario_lockstep_pty.yaml", work_dir / "pty.csv", output), 0) << output;
+  ASSERT_EQ(cadmus_run(spindle / "scenario_lockstep_udp.yaml", work_dir / "udp.csv", output), 0) << output;
+  const auto expected = lines_of(work_dir / "in_process.csv");
+  ASSERT_EQ(expected.size(), 5002u) << "header, the initial row and 5000 steps";
+  for (const char* transport : {"pty.csv", "udp.csv"}) {
+    const auto got = lines_of(work_dir / transport);
+    ASSERT_EQ(got.size(), expected.size()) << transport;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ASSERT_EQ(got[i], expected[i]) << transport << " differs at line " << i + 1;
+    }
+  }
+  // And the loop did its job: the speed is on the 1200 rpm plateau at the end.
+  std::istringstream last(expected.back());
+  std::vector<std::string> cells;
+  for (std::string cell; std::getline(last, cell, ',');) cells.push_back(cell);
+  EXPECT_NEAR(std::stod(cells[2]), 125.66, 3.0);
+}
+
+TEST_F(ExecutiveRuns, ASilentControllerEndsTheRunAsStalledWithTheRecordingComplete) {
+  std::string output;
+  const fs::path scenario = source_dir / "tests" / "scenarios" / "spindle_silent_controller.yaml";
+  EXPECT_EQ(cadmus_run(scenario, work_dir / "silent.csv", output), 2) << output;
+  EXPECT_NE(output.find("run stalled: no complete set of commands for 0.5"), std::string::npos) << output;
+  const auto rows = lines_of(work_dir / "silent.csv");
+  ASSERT_EQ(rows.size(), 302u) << "header, the initial row and the 300 steps the controller drove";
+  EXPECT_EQ(rows.back().rfind("0.3,", 0), 0u) << rows.back();
+  const auto columns = std::count(rows.front().begin(), rows.front().end(), ',');
+  EXPECT_EQ(std::count(rows.back().begin(), rows.back().end(), ','), columns) << "last row complete";
+}
+
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::istringstream in(row);
+  for (std::string cell; std::getline(in, cell, ',');) out.push_back(cell);
+  return out;
+}
+
+// Columns: time_s, theta, omega, torque_command, load_torque, motor_torque, speed_rpm, event.
+TEST_F(ExecutiveRuns, ScriptedEventsActAtTheirStepAndAppearInTheRecording) {
+  std::string output;
+  const fs::path folder = source_dir / "tests" / "scenarios";
+  ASSERT_EQ(cadmus_run(folder / "spindle_no_events.yaml", work_dir / "no_events.csv", output), 0) << output;
+  ASSERT_EQ(cadmus_run(folder / "spindle_fault_events.yaml", work_dir / "events.csv", output), 0) << output;
+  EXPECT_NE(output.find("event at t = 1 s (step 1000): speed sensor reads 5 rad/s high"), std::string::npos);
+  const auto base = lines_of(work_dir / "no_events.csv");
+  const auto run = lines_of(work_dir / "events.csv");
+  ASSERT_EQ(base.size(), run.size());
+  // Row i + 1 (after the header) is the state after step i. Up to the end of
+  // step 1000 nothing differs; the bias is in the sensors published then, so
+  // the first command computed from them acts in step 1001 (row for t = 1.002).
+  for (std::size_t i = 1; i <= 1001; ++i) {
+    const auto a = cells(base[i]), b = cells(run[i]);
+    ASSERT_EQ(std::vector(a.begin(), a.begin() + 7), std::vector(b.begin(), b.begin() + 7)) << "row " << i;
+  }
+  EXPECT_EQ(cells(run[1002]).at(7), "\"speed sensor reads 5 rad/s high\"");
+  EXPECT_LT(std::stod(cells(run[1003])[3]), std::stod(cells(base[1003])[3]))
+      << "a speed that reads high makes the PI controller cut the torque";
+  // The kick is applied to the state before step 2000: the row after it jumps by 10 rad/s.
+  const auto before = cells(run[2001]), after = cells(run[2002]);
+  EXPECT_EQ(after.at(7), "\"spindle kicked by 10 rad/s\"");
+  EXPECT_NEAR(std::stod(after[2]) - std::stod(before[2]), 10.0, 0.01);
+  for (std::size_t i = 1; i < run.size(); ++i) {
+    if (i != 1002 && i != 2002) {
+      EXPECT_EQ(cells(run[i]).size(), 7u) << "no event text at row " << i;
+    }
+  }
+}
+
+}  // namespace
