@@ -81,6 +81,11 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
     store_raw(s, encode(s, 0.0).raw);
     if (s.direction == Direction::command) refresh_command(s);
   }
+  std::vector<std::uint16_t> commands;
+  for (int id = 0; id < register_count; ++id) {
+    if ((command_mask_ >> id & 1u) != 0) commands.push_back(static_cast<std::uint16_t>(id));
+  }
+  if (!commands.empty()) signaller_.emplace(commands);
 }
 
 std::uint16_t RegisterMap::read_raw(int id) noexcept {
@@ -100,7 +105,7 @@ bool RegisterMap::write_raw(int id, std::uint16_t raw) noexcept {
   const Slot slot = slots_[static_cast<std::size_t>(id)];
   const RegisterSpec& spec = specs_[static_cast<std::size_t>(slot.spec)];
   raw_[static_cast<std::size_t>(id)] = raw;
-  written_mask_ |= 1u << id;
+  signaller_->received(static_cast<std::uint16_t>(id));  // a command register: one exists
   ++counters_.writes;
   // The exponent of a single lies wholly in its high half, so whether the value is finite
   // is known, and counted once, when the high half arrives.
@@ -111,10 +116,12 @@ bool RegisterMap::write_raw(int id, std::uint16_t raw) noexcept {
 }
 
 bool RegisterMap::commands_complete() const noexcept {
-  return command_mask_ != 0 && (written_mask_ & command_mask_) == command_mask_;
+  return signaller_ && signaller_->complete();
 }
 
-void RegisterMap::clear_written() noexcept { written_mask_ = 0; }
+void RegisterMap::clear_written() noexcept {
+  if (signaller_) signaller_->reset();
+}
 
 bool RegisterMap::is_mapped(int id) const noexcept {
   return valid_id(id) && slots_[static_cast<std::size_t>(id)].spec >= 0;

@@ -96,7 +96,9 @@ void Executive::publish_sensors() noexcept {
   const std::int64_t k = plant_.step_index();
   for (auto& s : scenario_.sensors) {
     double v = s.source.get();
-    if (s.counts_per_rad > 0.0) v = std::floor(v * s.counts_per_rad);
+    if (s.encoder) {
+      if (const auto count = s.encoder->quantise(v)) v = static_cast<double>(*count);
+    }
     switch (s.state.fault) {
       case SensorFault::none: break;
       case SensorFault::bias: v += s.state.value; break;

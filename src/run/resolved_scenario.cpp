@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "cadmus/error.hpp"
 #include "cadmus/model/disturbance/csv_column.hpp"
@@ -124,7 +123,16 @@ void Resolver::registers(ResolvedScenario& r) {
     if (command) {
       r.commands.push_back({b.spec.id, *h});
     } else {
-      SensorBinding s{b.spec.id, *h, 4.0 * b.encoder_pulses_per_rev / (2.0 * std::numbers::pi), {}, {}};
+      SensorBinding s{b.spec.id, *h, std::nullopt, {}, {}};
+      if (b.encoder_pulses_per_rev > 0.0) {
+        const auto pulses = static_cast<std::int64_t>(b.encoder_pulses_per_rev);
+        if (static_cast<double>(pulses) != b.encoder_pulses_per_rev) {
+          d_.error(b.where, "register " + std::to_string(b.spec.id) +
+                                ": pulses per revolution must be a whole number");
+          continue;
+        }
+        s.encoder.emplace(pulses, 1);  // a software register: only the count matters, not edge timing
+      }
       r.sensors.push_back(std::move(s));
     }
   }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cadmus/emulate/encoder_emulator.hpp"
 #include "cadmus/model/disturbance/disturbance_source.hpp"
 #include "cadmus/plant/plant.hpp"
 #include "scenario/scenario_spec.hpp"
@@ -31,7 +32,9 @@ struct SensorState {
 struct SensorBinding {
   int register_id;
   plant::Handle source;
-  double counts_per_rad = 0.0;  // > 0: an encoder's counts of an angle
+  // An encoder on an angle: the register carries its count, quantised by the
+  // emulator's rule (floor of the angle in counts, 4 per line).
+  std::optional<emulate::EncoderEmulator> encoder;
   SensorState state;
   std::unique_ptr<model::DisturbanceSource> noise;  // unit normal, its own stream
 };

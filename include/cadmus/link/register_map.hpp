@@ -3,10 +3,13 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "cadmus/emulate/input_signaller.hpp"
 
 namespace cadmus::link {
 
@@ -105,7 +108,8 @@ class RegisterMap {
   std::array<std::uint16_t, register_count> raw_{};
   std::array<double, register_count> command_value_{};  // by spec id: last finite decoded value
   std::uint32_t command_mask_ = 0;                      // bit id set: a command register
-  std::uint32_t written_mask_ = 0;
+  // The lockstep trigger: the input signaller of SPEC section 7 over the command registers.
+  std::optional<emulate::InputSignaller> signaller_;
   Counters counters_;
 };
 
