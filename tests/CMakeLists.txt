@@ -36,6 +36,9 @@ target_link_libraries(test_executive_runs PRIVATE cadmus_fw)
 target_compile_definitions(test_executive_runs PRIVATE CADMUS_EXE="$<TARGET_FILE:cadmus>")
 add_dependencies(test_executive_runs cadmus cadmus_reference_controller)
 
+cadmus_test(test_executive_no_allocation integration integration/test_executive_no_allocation.cpp)
+target_include_directories(test_executive_no_allocation PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
 # Area tests: every tests/unit/<area>/test_<name>.cpp is its own binary, with the
 # library's internal headers (src/) on its include path.
 file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp

@@ -106,6 +106,7 @@ bool RegisterMap::write_raw(int id, std::uint16_t raw) noexcept {
   const RegisterSpec& spec = specs_[static_cast<std::size_t>(slot.spec)];
   raw_[static_cast<std::size_t>(id)] = raw;
   signaller_->received(static_cast<std::uint16_t>(id));  // a command register: one exists
+  ever_written_mask_ |= 1u << id;
   ++counters_.writes;
   // The exponent of a single lies wholly in its high half, so whether the value is finite
   // is known, and counted once, when the high half arrives.

@@ -50,7 +50,9 @@ Executive::Executive(plant::Plant& plant, ResolvedScenario& scenario, link::Link
 
 void Executive::apply_commands() noexcept {
   if (!registers_) return;
-  for (auto& c : scenario_.commands) c.input.set(registers_->command_value(c.register_id));
+  for (auto& c : scenario_.commands) {
+    if (registers_->ever_written(c.register_id)) c.input.set(registers_->command_value(c.register_id));
+  }
 }
 
 void Executive::apply(const ResolvedAction& a) noexcept {

@@ -81,7 +81,7 @@ std::optional<plant::Handle> Resolver::lookup(const VariableRef& v, std::vector<
   const auto& info = plant_.variables()[index];
   if (!kinds.empty() && std::find(kinds.begin(), kinds.end(), info.kind) == kinds.end()) {
     d_.error(v.where, role + ": '" + v.name + "' is a " + std::string(plant::to_string(info.kind)) +
-                          "; it must be a " + kinds_text(kinds));
+                          "; it must be one of: " + kinds_text(kinds));
     return std::nullopt;
   }
   if (v.element >= info.length) {

@@ -28,3 +28,8 @@ set_tests_properties(spindle_run_ode spindle_run_ccde PROPERTIES FIXTURES_SETUP 
   ENVIRONMENT ${PLANT_ENV} LABELS integration)
 set_tests_properties(spindle_validation PROPERTIES FIXTURES_REQUIRED spindle_runs
   LABELS integration)
+
+add_test(NAME scenario_bad_files
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/scenario_bad.sh $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/bad ${PLANT_CACHE})
+set_tests_properties(scenario_bad_files PROPERTIES LABELS integration)

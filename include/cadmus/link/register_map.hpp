@@ -66,6 +66,11 @@ class RegisterMap {
   // The lockstep trigger: every command register in use (both halves of a float32) written
   // since the last clear_written(). Always false for a map without command registers.
   [[nodiscard]] bool commands_complete() const noexcept;
+  // True once the controller has written register id at least once: until then
+  // the executive leaves the input it drives at its initial value.
+  [[nodiscard]] bool ever_written(int id) const noexcept {
+    return id >= 0 && id < register_count && (ever_written_mask_ >> id & 1u) != 0;
+  }
   void clear_written() noexcept;
   [[nodiscard]] bool is_mapped(int id) const noexcept;   // any direction, either half
   [[nodiscard]] bool is_command(int id) const noexcept;  // a write would be accepted
@@ -110,6 +115,7 @@ class RegisterMap {
   std::uint32_t command_mask_ = 0;                      // bit id set: a command register
   // The lockstep trigger: the input signaller of SPEC section 7 over the command registers.
   std::optional<emulate::InputSignaller> signaller_;
+  std::uint32_t ever_written_mask_ = 0;
   Counters counters_;
 };
 

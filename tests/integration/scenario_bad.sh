@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Each malformed scenario under tests/scenarios/bad/ must be refused before the
+# run starts with the message and place its first line expects.
+set -uo pipefail
+cadmus=$1 folder=$2
+export CADMUS_CACHE_DIR=$3
+failures=0
+for f in "$folder"/*.yaml; do
+  expected=$(head -1 "$f" | sed 's/^# expect: //')
+  out=$(cd "$folder" && "$cadmus" run "$(basename "$f")" --check 2>&1) && {
+    echo "FAIL: $f was accepted"; failures=$((failures + 1)); continue; }
+  grep -qF -- "$(basename "$f"):$expected" <<<"$out" || {
+    echo "FAIL: $f"; echo "  expected: $expected"; echo "  got: $out"; failures=$((failures + 1)); }
+done
+((failures == 0)) && echo "bad scenarios: ok"
+exit $((failures > 0))
