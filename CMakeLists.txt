@@ -30,6 +30,9 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps/cadmus)
+if(EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt)
+  add_subdirectory(web)  # the monitor's browser UI, built with npm when it is there
+endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
   add_subdirectory(firmware)  # the controller-side C99 library and reference controller
 endif()

@@ -3,7 +3,8 @@
 # that each model can be added as one file.
 file(GLOB model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/emulate/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/run/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scenario/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/record/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/monitor/*.cpp)
 # Shared, because compiled plants link against it too: a plant's equations may
 # call the model library (discretisation, difference equations, file sources).
 add_library(cadmus_core SHARED

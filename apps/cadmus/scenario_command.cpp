@@ -24,6 +24,7 @@
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 #include "run/controller_process.hpp"
+#include "run/csv_recorder.hpp"
 #include "run/executive.hpp"
 #include "run/realtime_setup.hpp"
 #include "run/resolved_scenario.hpp"
@@ -214,13 +215,12 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     map = std::make_unique<link::RegisterMap>(register_specs(*spec));
     link = open_link(*spec, *map);
   }
+  const auto layout = run::record_layout(*spec, *plant, *resolved);
   std::unique_ptr<run::CsvRecorder> recorder;
+  std::vector<run::RecordSink*> sinks;
   if (!spec->record.file.empty()) {
-    std::vector<std::string> headers{"time_s"};
-    for (const auto& c : resolved->record) headers.push_back(c.header);
-    std::vector<std::string> texts;
-    for (const auto& e : resolved->events) texts.push_back(e.text);
-    recorder = std::make_unique<run::CsvRecorder>(spec->record.file, headers, texts);
+    recorder = std::make_unique<run::CsvRecorder>(spec->record.file, layout, plant->variables());
+    sinks.push_back(recorder.get());
   }
   std::unique_ptr<run::ControllerProcess> controller;
   if (spec->controller) {
@@ -239,8 +239,11 @@ int run_scenario_command(const ScenarioRunOptions& options) {
              spec->seed, link.link ? ", link " + link.link->describe() : "");
   std::fflush(stdout);
 
-  run::ExecutiveOptions eo{spec->clock, &interrupted, static_cast<std::uint64_t>(spec->record.every)};
-  run::Executive executive(*plant, *resolved, link.link.get(), map.get(), recorder.get(), eo);
+  run::ExecutiveOptions eo;
+  eo.clock = spec->clock;
+  eo.interrupt = &interrupted;
+  eo.record_every = static_cast<std::uint64_t>(spec->record.every);
+  run::Executive executive(*plant, *resolved, link.link.get(), map.get(), sinks, eo);
   auto result = executive.run();
   result.warnings = warnings;
   const auto link_counters = link.link ? std::optional(link.link->counters()) : std::nullopt;

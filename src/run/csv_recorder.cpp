@@ -2,8 +2,8 @@
 
 #include <fmt/core.h>
 
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -11,21 +11,29 @@
 
 namespace cadmus::run {
 
-CsvRecorder::CsvRecorder(const std::filesystem::path& file, std::vector<std::string> headers,
-                         std::vector<std::string> event_texts, std::size_t capacity)
-    : path_(file), event_texts_(std::move(event_texts)), ring_(capacity, headers.size() + 1) {
+CsvRecorder::CsvRecorder(const std::filesystem::path& file, RecordLayout layout,
+                         std::vector<plant::VariableInfo> variables, std::size_t capacity)
+    : path_(file), layout_(std::move(layout)), variables_(std::move(variables)),
+      ring_(capacity, layout_.columns.size() + 1) {
   file_ = std::fopen(file.c_str(), "w");
   if (!file_) {
     throw Error(ErrorCode::invalid_argument, "cannot write recording '" + file.string() +
                                                  "': " + std::strerror(errno));
   }
   std::setvbuf(file_, nullptr, _IOFBF, 1 << 20);
-  for (std::size_t i = 0; i < headers.size(); ++i) fmt::print(file_, "{}{}", i ? "," : "", headers[i]);
+  std::fputs("time_s", file_);
+  for (const auto& c : layout_.columns) fmt::print(file_, ",{}", c.name);
   std::fputs(",event\n", file_);
   thread_ = std::thread([this] { drain_loop(); });
 }
 
 CsvRecorder::~CsvRecorder() { close(); }
+
+bool CsvRecorder::push_event(const EventRecord& event) noexcept {
+  if (events_.push(event)) return true;
+  lost_events_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
 
 void CsvRecorder::close() {
   if (thread_.joinable()) {
@@ -38,28 +46,44 @@ void CsvRecorder::close() {
   }
 }
 
+// A row ends step k = t / h; an event applied before step s belongs to the
+// first row whose step is s + 1 or later (later when rows are decimated).
 void CsvRecorder::write_record(std::span<const double> record) {
-  const std::size_t n = record.size() - 1;
   // Time is k h: ten significant digits show it as the decimal it stands for
   // (1.001, not 1.0010000000000001); every other value is written in full.
   fmt::print(file_, "{:.10g}", record[0]);
-  for (std::size_t i = 1; i < n; ++i) fmt::print(file_, ",{}", record[i]);
-  const double event = record[n];
-  if (event >= 0 && static_cast<std::size_t>(event) < event_texts_.size()) {
-    fmt::print(file_, ",\"{}\"\n", event_texts_[static_cast<std::size_t>(event)]);
-  } else {
+  for (std::size_t i = 1; i < record.size(); ++i) fmt::print(file_, ",{}", record[i]);
+  const auto row_step = static_cast<std::int64_t>(std::llround(record[0] / layout_.step_s));
+  std::string text;
+  std::size_t kept = 0;
+  for (const auto& e : pending_events_) {
+    if (e.step + 1 <= row_step) {
+      text += (text.empty() ? "" : "; ") + describe(e, layout_, variables_);
+    } else {
+      pending_events_[kept++] = e;
+    }
+  }
+  pending_events_.resize(kept);
+  for (auto& c : text) {
+    if (c == '"') c = '\'';  // the cell is quoted: keep it one cell
+  }
+  if (text.empty()) {
     std::fputs(",\n", file_);
+  } else {
+    fmt::print(file_, ",\"{}\"\n", text);
   }
   written_.fetch_add(1, std::memory_order_relaxed);
 }
 
 void CsvRecorder::drain_loop() {
-  std::vector<double> record(ring_.record_size());
+  std::vector<double> record(layout_.columns.size() + 1);
   auto last_flush = std::chrono::steady_clock::now();
   for (;;) {
     const bool stopping = stop_.load();
     bool any = false;
+    for (EventRecord e; events_.pop(e);) pending_events_.push_back(e);
     while (ring_.pop(record)) {
+      for (EventRecord e; events_.pop(e);) pending_events_.push_back(e);
       write_record(record);
       any = true;
     }

@@ -11,30 +11,31 @@
 #include <thread>
 #include <vector>
 
+#include "cadmus/run/record_sink.hpp"
+#include "cadmus/run/spsc_queue.hpp"
 #include "cadmus/run/spsc_ring.hpp"
 
 namespace cadmus::run {
 
-class CsvRecorder {
+class CsvRecorder final : public RecordSink {
  public:
-  // Columns: the headers given (time first), then `event`. Each record is
-  // headers.size() values plus the index of the event that fired at that step
-  // in `event_texts` (or -1). Throws cadmus::Error naming the file when it
-  // cannot be written: the run must not start without its recording.
-  CsvRecorder(const std::filesystem::path& file, std::vector<std::string> headers,
-              std::vector<std::string> event_texts, std::size_t capacity = 1 << 16);
-  ~CsvRecorder();
+  // Columns: time_s, the layout's columns, then `event`: the text of every
+  // event applied before the step that row ends (run::describe). Throws
+  // cadmus::Error naming the file when it cannot be written: the run must
+  // not start without its recording.
+  CsvRecorder(const std::filesystem::path& file, RecordLayout layout,
+              std::vector<plant::VariableInfo> variables, std::size_t capacity = 1 << 16);
+  ~CsvRecorder() override;
   CsvRecorder(const CsvRecorder&) = delete;
   CsvRecorder& operator=(const CsvRecorder&) = delete;
 
-  // Real-time side: never blocks; false (counted as lost) when the ring is full.
-  bool push(std::span<const double> record) noexcept { return ring_.push(record); }
-  // Drains what is left, closes the file. Idempotent.
-  void close();
-
-  [[nodiscard]] std::uint64_t lost() const noexcept { return ring_.lost(); }
-  [[nodiscard]] std::uint64_t written() const noexcept { return written_.load(); }
-  [[nodiscard]] std::size_t record_size() const noexcept { return ring_.record_size(); }
+  bool push(std::span<const double> record) noexcept override { return ring_.push(record); }
+  bool push_event(const EventRecord& event) noexcept override;
+  void close() override;
+  [[nodiscard]] std::uint64_t lost() const noexcept override {
+    return ring_.lost() + lost_events_.load(std::memory_order_relaxed);
+  }
+  [[nodiscard]] std::uint64_t written() const noexcept override { return written_.load(); }
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return path_; }
 
  private:
@@ -43,8 +44,12 @@ class CsvRecorder {
 
   std::filesystem::path path_;
   std::FILE* file_ = nullptr;
-  std::vector<std::string> event_texts_;
+  RecordLayout layout_;
+  std::vector<plant::VariableInfo> variables_;
   SpscRing ring_;
+  SpscQueue<EventRecord, 1024> events_;
+  std::vector<EventRecord> pending_events_;  // the writer's, waiting for their row
+  std::atomic<std::uint64_t> lost_events_{0};
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> written_{0};
   std::thread thread_;

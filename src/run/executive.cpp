@@ -2,8 +2,10 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "cadmus/error.hpp"
 #include "cadmus/link/link.hpp"
@@ -42,10 +44,11 @@ std::string_view to_string(RunStatus status) noexcept {
 }
 
 Executive::Executive(plant::Plant& plant, ResolvedScenario& scenario, link::Link* link,
-                     link::RegisterMap* registers, CsvRecorder* recorder, ExecutiveOptions options)
-    : plant_(plant), scenario_(scenario), link_(link), registers_(registers), recorder_(recorder),
-      options_(options) {
-  if (recorder_) record_.assign(recorder_->record_size(), 0.0);
+                     link::RegisterMap* registers, std::vector<RecordSink*> sinks,
+                     ExecutiveOptions options)
+    : plant_(plant), scenario_(scenario), link_(link), registers_(registers),
+      sinks_(std::move(sinks)), options_(options), paused_(options.start_paused) {
+  record_.assign(scenario_.record.size() + 1, 0.0);
 }
 
 void Executive::apply_commands() noexcept {
@@ -89,7 +92,12 @@ void Executive::apply_due_events(RunResult& result) {
     for (const auto& a : e.actions) apply(a);
     e.fired = true;
     result.events.push_back({k, plant_.time_s(), i});  // capacity reserved: no allocation
-    pending_event_ = static_cast<int>(i);
+    EventRecord r;
+    r.step = k;
+    r.time_s = plant_.time_s();
+    r.kind = EventKind::scenario_event;
+    r.index = static_cast<std::uint32_t>(i);
+    push_event(r);
   }
 }
 
@@ -113,14 +121,106 @@ void Executive::publish_sensors() noexcept {
   }
 }
 
-void Executive::push_record(int event_index) noexcept {
-  if (!recorder_) return;
+void Executive::push_record(bool force) noexcept {
+  if (sinks_.empty()) return;
   const auto k = static_cast<std::uint64_t>(plant_.step_index());
-  if (event_index < 0 && k % options_.record_every != 0) return;
+  if (!force && !event_this_step_ && k % options_.record_every != 0) return;
   record_[0] = plant_.time_s();
   for (std::size_t i = 0; i < scenario_.record.size(); ++i) record_[i + 1] = scenario_.record[i].value.get();
-  record_.back() = event_index;
-  recorder_->push(record_);
+  for (auto* sink : sinks_) sink->push(record_);
+}
+
+void Executive::push_event(const EventRecord& e) noexcept {
+  event_this_step_ = true;
+  for (auto* sink : sinks_) sink->push_event(e);
+}
+
+// A command from the monitor, between steps. Indices were checked by the
+// monitor against the same plant; they are checked again here, so that a
+// bad one is refused and counted instead of writing out of bounds.
+void Executive::apply_command(const Command& c, RunResult& result) {
+  EventRecord e;
+  e.step = plant_.step_index();
+  e.time_s = plant_.time_s();
+  e.index = c.variable;
+  e.element = c.element;
+  e.register_id = c.register_id;
+  e.fault = c.fault;
+  e.value = c.value;
+  const auto& vars = plant_.variables();
+  const bool variable_ok = c.variable < vars.size() && c.element < vars[c.variable].length;
+  switch (c.kind) {
+    case CommandKind::pause: paused_ = true; e.kind = EventKind::pause; break;
+    case CommandKind::resume: paused_ = false; e.kind = EventKind::resume; break;
+    case CommandKind::single_step: single_step_ = true; return;  // not an event: the step shows it
+    case CommandKind::stop: stop_requested_ = true; e.kind = EventKind::stop; break;
+    case CommandKind::set_variable:
+    case CommandKind::offset_variable: {
+      if (!variable_ok) {
+        ++result.commands_refused;
+        return;
+      }
+      auto h = plant_.handle(c.variable, c.element);
+      h.set(c.kind == CommandKind::set_variable ? c.value : h.get() + c.value);
+      e.kind = c.kind == CommandKind::set_variable ? EventKind::set_variable : EventKind::offset_variable;
+      break;
+    }
+    case CommandKind::scale_disturbance: {
+      auto it = std::find_if(scenario_.disturbances.begin(), scenario_.disturbances.end(), [&](const auto& d) {
+        return variable_ok && d.target.same_storage(plant_.handle(c.variable, c.element));
+      });
+      if (it == scenario_.disturbances.end()) {
+        ++result.commands_refused;
+        return;
+      }
+      it->scale *= c.value;
+      e.kind = EventKind::scale_disturbance;
+      break;
+    }
+    case CommandKind::sensor_fault: {
+      auto it = std::find_if(scenario_.sensors.begin(), scenario_.sensors.end(),
+                             [&](const auto& s) { return s.register_id == c.register_id; });
+      if (it == scenario_.sensors.end() || c.fault < 0 || c.fault > 4) {
+        ++result.commands_refused;
+        return;
+      }
+      it->state.frozen = it->state.last;
+      it->state.fault = static_cast<SensorFault>(c.fault);
+      it->state.value = c.value;
+      e.kind = EventKind::sensor_fault;
+      break;
+    }
+  }
+  ++result.commands_applied;
+  push_event(e);
+}
+
+void Executive::drain_commands(RunResult& result) {
+  if (!options_.commands) return;
+  for (Command c; options_.commands->pop(c);) apply_command(c, result);
+}
+
+bool Executive::may_step() noexcept {
+  if (!paused_) return true;
+  if (!single_step_) return false;
+  single_step_ = false;
+  return true;
+}
+
+void Executive::publish_live(const RunResult& result) noexcept {
+  auto* live = options_.live;
+  if (!live) return;
+  live->steps.store(plant_.step_index(), std::memory_order_relaxed);
+  live->simulated_s.store(plant_.time_s(), std::memory_order_relaxed);
+  live->wall_s.store(static_cast<double>(monotonic_ns() - run_start_ns_) * 1e-9, std::memory_order_relaxed);
+  live->overruns.store(result.overruns, std::memory_order_relaxed);
+  live->missed_periods.store(result.missed_periods, std::memory_order_relaxed);
+  live->paused.store(paused_, std::memory_order_relaxed);
+  if ((plant_.step_index() & 127) == 0) {  // the sinks' counters are atomics too, but several
+    std::uint64_t lost = 0;
+    for (auto* sink : sinks_) lost += sink->lost();
+    live->lost_records.store(lost, std::memory_order_relaxed);
+  }
 }
 
 bool Executive::stop_condition(RunResult& result) {
@@ -134,7 +234,13 @@ bool Executive::stop_condition(RunResult& result) {
   return false;
 }
 
-bool Executive::done(RunResult& result) const {
+bool Executive::done(RunResult& result) {
+  drain_commands(result);
+  if (stop_requested_) {
+    result.status = RunStatus::stopped;
+    result.reason = "stopped from the monitor";
+    return true;
+  }
   if (options_.interrupt && options_.interrupt->load()) {
     result.status = RunStatus::interrupted;
     result.reason = "interrupted by a signal";
@@ -152,7 +258,6 @@ bool Executive::step_once(RunResult& result) {
   apply_commands();
   const std::int64_t k = plant_.step_index();
   for (auto& d : scenario_.disturbances) d.target.set(d.scale * d.source->sample(k));
-  pending_event_ = -1;
   apply_due_events(result);
   try {
     plant_.step_checked();
@@ -163,14 +268,22 @@ bool Executive::step_once(RunResult& result) {
   }
   publish_sensors();
   if (link_) link_->stepped(static_cast<std::uint64_t>(plant_.step_index()));
-  push_record(pending_event_);
-  result.compute.add(monotonic_ns() - start);
+  push_record(false);
+  event_this_step_ = false;
+  const std::int64_t took = monotonic_ns() - start;
+  result.compute.add(took);
+  if (options_.live) options_.live->compute.add(took);
+  publish_live(result);
   return !stop_condition(result);
 }
 
 void Executive::run_offline(RunResult& result) {
   while (!done(result)) {
     if (link_) link_->poll(std::chrono::nanoseconds(0));
+    if (!may_step()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));  // paused: wait for commands
+      continue;
+    }
     if (!step_once(result)) return;
   }
 }
@@ -179,6 +292,10 @@ void Executive::run_lockstep(RunResult& result) {
   const auto stall = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options_.clock.stall_timeout_s));
   while (!done(result)) {
+    if (paused_ && !single_step_) {  // the controller waits for its reply meanwhile
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      continue;
+    }
     const auto deadline = Clock::now() + stall;
     for (;;) {
       if (options_.interrupt && options_.interrupt->load()) return (void)done(result);
@@ -192,6 +309,7 @@ void Executive::run_lockstep(RunResult& result) {
       const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));
       if (link_->poll(wait) == link::PollResult::step_requested) break;
     }
+    (void)may_step();
     if (!step_once(result)) return;
   }
 }
@@ -205,8 +323,13 @@ void Executive::run_clocked(RunResult& result, double wall_period_s) {
   while (!done(result)) {
     sleep_until_ns(next);
     const std::int64_t woke = monotonic_ns();
-    result.latency.add(woke - next);
     if (link_) link_->poll(std::chrono::nanoseconds(0));
+    if (!may_step()) {  // paused: keep the period, re-anchored, so resuming starts on time
+      next = woke + period;
+      continue;
+    }
+    result.latency.add(woke - next);
+    if (options_.live) options_.live->latency.add(woke - next);
     if (!step_once(result)) return;
     const std::int64_t end = monotonic_ns();
     next += period;
@@ -225,8 +348,10 @@ void Executive::run_clocked(RunResult& result, double wall_period_s) {
 RunResult Executive::run() {
   RunResult result;
   result.events.reserve(scenario_.events.size());
+  run_start_ns_ = monotonic_ns();
+  if (options_.live) options_.live->running.store(true);
   publish_sensors();  // the controller's first reads see the initial state
-  push_record(-1);
+  push_record(true);
   const auto start = Clock::now();
   const double h = plant_.sample_time_s();
   switch (options_.clock.mode) {
@@ -239,9 +364,15 @@ RunResult Executive::run() {
   result.steps = plant_.step_index();
   result.simulated_s = plant_.time_s();
   if (link_) link_->finish(static_cast<int>(result.status == RunStatus::stalled ? 2 : 1));
-  if (recorder_) {
-    recorder_->close();
-    result.lost_records = recorder_->lost();
+  for (auto* sink : sinks_) {
+    sink->close();
+    result.lost_records += sink->lost();
+  }
+  if (options_.live) {
+    publish_live(result);
+    options_.live->lost_records.store(result.lost_records);
+    options_.live->status.store(static_cast<int>(result.status));
+    options_.live->running.store(false);
   }
   return result;
 }

@@ -12,7 +12,9 @@
 
 #include "cadmus/plant/plant.hpp"
 #include "cadmus/run/timing_stats.hpp"
-#include "csv_recorder.hpp"
+#include "cadmus/run/command_queue.hpp"
+#include "cadmus/run/live_status.hpp"
+#include "cadmus/run/record_sink.hpp"
 #include "resolved_scenario.hpp"
 #include "scenario/scenario_spec.hpp"
 
@@ -43,6 +45,8 @@ struct RunResult {
   std::uint64_t overruns = 0;        // steps that ended after the next deadline
   std::uint64_t missed_periods = 0;  // periods skipped by the skip policy
   std::uint64_t lost_records = 0;
+  std::uint64_t commands_applied = 0;
+  std::uint64_t commands_refused = 0;  // out-of-range variable or register in a command
   std::vector<EventLogEntry> events;
   std::vector<std::string> warnings;  // e.g. SCHED_FIFO refused
 };
@@ -51,12 +55,18 @@ struct ExecutiveOptions {
   scenario::ClockSpec clock;
   std::atomic<bool>* interrupt = nullptr;  // set by a signal handler: end cleanly
   std::uint64_t record_every = 1;
+  CommandQueue* commands = nullptr;  // from the monitor: applied between steps
+  LiveStatus* live = nullptr;        // updated after every step
+  bool start_paused = false;
 };
 
 class Executive {
  public:
+  // Records go to every sink in `sinks` (a recording, the monitor); each
+  // record is [time_s, the scenario's record columns...].
   Executive(plant::Plant& plant, ResolvedScenario& scenario, link::Link* link,
-            link::RegisterMap* registers, CsvRecorder* recorder, ExecutiveOptions options);
+            link::RegisterMap* registers, std::vector<RecordSink*> sinks,
+            ExecutiveOptions options);
 
   // Runs to the end (duration, stop condition, stall, failure or interrupt).
   RunResult run();
@@ -67,9 +77,14 @@ class Executive {
   void apply_due_events(RunResult& result);
   void apply(const ResolvedAction& a) noexcept;
   void publish_sensors() noexcept;
-  void push_record(int event_index) noexcept;
+  void push_record(bool force) noexcept;
+  void push_event(const EventRecord& e) noexcept;
+  void drain_commands(RunResult& result);
+  void apply_command(const Command& c, RunResult& result);
+  bool may_step() noexcept;  // false while paused (uses up a single step)
+  void publish_live(const RunResult& result) noexcept;
   bool stop_condition(RunResult& result);
-  bool done(RunResult& result) const;
+  bool done(RunResult& result);  // also applies pending commands
 
   void run_offline(RunResult& result);
   void run_lockstep(RunResult& result);
@@ -79,10 +94,14 @@ class Executive {
   ResolvedScenario& scenario_;
   link::Link* link_;
   link::RegisterMap* registers_;
-  CsvRecorder* recorder_;
+  std::vector<RecordSink*> sinks_;
   ExecutiveOptions options_;
   std::vector<double> record_;
-  int pending_event_ = -1;
+  bool event_this_step_ = false;
+  bool paused_ = false;
+  bool single_step_ = false;
+  bool stop_requested_ = false;
+  std::int64_t run_start_ns_ = 0;
 };
 
 }  // namespace cadmus::run

@@ -249,13 +249,13 @@ void Resolver::record(ResolvedScenario& r) {
       if (v.kind == Kind::constant) continue;
       for (std::size_t e = 0; e < v.length; ++e) {
         r.record.push_back({v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]",
-                            plant_.handle(i, e)});
+                            plant_.handle(i, e), i});
       }
     }
     return;
   }
   for (const auto& v : spec_.record.variables) {
-    if (auto h = lookup(v, {}, "record")) r.record.push_back({v.text(), *h});
+    if (auto h = lookup(v, {}, "record")) r.record.push_back({v.text(), *h, plant_.index_of(v.name)});
   }
 }
 
@@ -286,6 +286,21 @@ std::optional<ResolvedScenario> Resolver::run() {
 }
 
 }  // namespace
+
+RecordLayout record_layout(const scenario::ScenarioSpec& spec, const plant::Plant& plant,
+                           const ResolvedScenario& resolved) {
+  RecordLayout layout;
+  layout.plant_name = std::string(plant.name());
+  layout.scenario_file = spec.file;
+  layout.seed = spec.seed;
+  layout.step_s = plant.sample_time_s();
+  for (const auto& c : resolved.record) {
+    const auto& v = plant.variables()[c.variable];
+    layout.columns.push_back({c.header, v.unit, v.kind, v.type});
+  }
+  for (const auto& e : resolved.events) layout.scenario_events.push_back(e.text);
+  return layout;
+}
 
 bool ConditionCheck::holds() const noexcept { return compare(value.get(), comparison, threshold); }
 

@@ -13,6 +13,7 @@
 #include "cadmus/emulate/encoder_emulator.hpp"
 #include "cadmus/model/disturbance/disturbance_source.hpp"
 #include "cadmus/plant/plant.hpp"
+#include "cadmus/run/record_sink.hpp"
 #include "scenario/scenario_spec.hpp"
 
 namespace cadmus::run {
@@ -72,6 +73,7 @@ struct ScheduledEvent {
 struct RecordColumn {
   std::string header;
   plant::Handle value;
+  std::size_t variable = 0;  // index into Plant::variables()
 };
 
 struct ResolvedScenario {
@@ -86,6 +88,10 @@ struct ResolvedScenario {
 
 // Binds `spec` to `plant`; problems go to `diagnostics` (file:line:column of
 // the scenario). Applies the parameter, initial-state and input overrides.
+// What the scenario's records carry, for the sinks (recording, monitor).
+RecordLayout record_layout(const scenario::ScenarioSpec& spec, const plant::Plant& plant,
+                           const ResolvedScenario& resolved);
+
 std::optional<ResolvedScenario> resolve_scenario(const scenario::ScenarioSpec& spec,
                                                  plant::Plant& plant,
                                                  plantdef::Diagnostics& diagnostics);

@@ -1,7 +1,9 @@
 // The executive's step path must not allocate (DESIGN.md): a run of 11,000
 // steps makes exactly as many heap allocations as a run of 1,000 of the same
 // scenario, every part of the step in use (link, registers, encoder, sources,
-// events, faults, stop condition, recording). This binary counts every new.
+// events, faults, stop condition, recording). This binary counts every new;
+// only the executive's thread is counted, since the recorder's own thread may
+// allocate as it likes, and does so depending on timing.
 #include <gtest/gtest.h>
 
 #include "support/allocation_counter.hpp"
@@ -12,6 +14,7 @@
 #include "cadmus/link/udp_link.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
+#include "run/csv_recorder.hpp"
 #include "run/csv_recorder.hpp"
 #include "run/executive.hpp"
 #include "run/resolved_scenario.hpp"
@@ -40,15 +43,19 @@ long allocations_in_run(double duration_s) {
   for (const auto& r : spec->link.registers) specs.push_back(r.spec);
   cadmus::link::RegisterMap map(specs);
   auto link = cadmus::link::open_udp({"127.0.0.1", 0}, map, false);
-  std::vector<std::string> headers{"time_s"};
-  for (const auto& c : resolved->record) headers.push_back(c.header);
-  cadmus::run::CsvRecorder recorder(fs::path(CADMUS_BINARY_DIR) / "tests" / "everything.csv", headers,
-                                    {"e0", "e1", "e2", "e3"});
-  cadmus::run::Executive executive(plant, *resolved, link.get(), &map, &recorder,
-                                   {spec->clock, nullptr, 1});
-  const long before = cadmus::test::allocations.load();
+  cadmus::run::CsvRecorder recorder(fs::path(CADMUS_BINARY_DIR) / "tests" / "everything.csv",
+                                    cadmus::run::record_layout(*spec, plant, *resolved),
+                                    plant.variables());
+  cadmus::run::CommandQueue commands;  // empty, but polled every step
+  cadmus::run::LiveStatus live;
+  cadmus::run::ExecutiveOptions eo;
+  eo.clock = spec->clock;
+  eo.commands = &commands;
+  eo.live = &live;
+  cadmus::run::Executive executive(plant, *resolved, link.get(), &map, {&recorder}, eo);
+  const long before = cadmus::test::thread_allocations;
   const auto result = executive.run();
-  const long made = cadmus::test::allocations.load() - before;
+  const long made = cadmus::test::thread_allocations - before;
   EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
   EXPECT_EQ(result.events.size(), 4u);
   EXPECT_EQ(result.lost_records, 0u);

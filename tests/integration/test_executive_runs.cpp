@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <thread>
+
 #include "cadmus/link/link.hpp"
 #include "cadmus/link/register_map.hpp"
 #include "cadmus_fw/controller.h"
@@ -126,11 +128,11 @@ void run_in_process(const fs::path& scenario_file, const fs::path& conf, const f
   for (const auto& r : spec->link.registers) specs.push_back(r.spec);
   cadmus::link::RegisterMap map(specs);
   InProcessController controller(map, controller_config(conf));
-  std::vector<std::string> headers{"time_s"};
-  for (const auto& c : resolved->record) headers.push_back(c.header);
-  cadmus::run::CsvRecorder recorder(out, headers, {});
-  cadmus::run::ExecutiveOptions eo{spec->clock, nullptr, 1};
-  cadmus::run::Executive executive(plant, *resolved, &controller, &map, &recorder, eo);
+  cadmus::run::CsvRecorder recorder(out, cadmus::run::record_layout(*spec, plant, *resolved),
+                                    plant.variables());
+  cadmus::run::ExecutiveOptions eo;
+  eo.clock = spec->clock;
+  cadmus::run::Executive executive(plant, *resolved, &controller, &map, {&recorder}, eo);
   const auto result = executive.run();
   EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
 }
@@ -211,6 +213,66 @@ TEST_F(ExecutiveRuns, ScriptedEventsActAtTheirStepAndAppearInTheRecording) {
       EXPECT_EQ(cells(run[i]).size(), 7u) << "no event text at row " << i;
     }
   }
+}
+
+// Commands from another thread, as the monitor sends them: a paused run
+// steps only when told to, a set command reaches the plant before the next
+// step and is logged as an event, stop ends the run. Every wait is bounded.
+TEST_F(ExecutiveRuns, CommandsPauseStepChangeAndStopARun) {
+  const fs::path file = source_dir / "tests" / "scenarios" / "spindle_offline_everything.yaml";
+  cadmus::plantdef::Diagnostics d(file.string());
+  auto spec = cadmus::scenario::parse_scenario(file, d);
+  ASSERT_TRUE(spec && d.empty()) << d.format();
+  spec->link = {};  // no link: the commands are the only input
+  spec->events.clear();
+  spec->duration_s = 1000.0;
+  cadmus::plantdef::PlantSpec plant_spec;
+  ASSERT_TRUE(cadmus::plantdef::check_plant(fs::path(spec->folder) / spec->plant_file, d, plant_spec));
+  auto options = cadmus::plantdef::default_build_options();
+  options.cache_dir = work_dir / "cache";
+  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
+  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
+  ASSERT_TRUE(resolved) << d.format();
+  cadmus::run::CsvRecorder recorder(work_dir / "commands.csv",
+                                    cadmus::run::record_layout(*spec, plant, *resolved), plant.variables());
+  cadmus::run::CommandQueue commands;
+  cadmus::run::LiveStatus live;
+  cadmus::run::ExecutiveOptions eo;
+  eo.clock = spec->clock;
+  eo.commands = &commands;
+  eo.live = &live;
+  eo.start_paused = true;
+  cadmus::run::Executive executive(plant, *resolved, nullptr, nullptr, {&recorder}, eo);
+  cadmus::run::RunResult result;
+  std::thread runner([&] { result = executive.run(); });
+
+  auto wait_for_steps = [&](std::int64_t n) {
+    for (int i = 0; i < 5000 && live.steps.load() < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return live.steps.load();
+  };
+  using cadmus::run::Command;
+  using cadmus::run::CommandKind;
+  const auto torque = static_cast<std::uint32_t>(plant.index_of("torque_command"));
+  ASSERT_TRUE(commands.push({CommandKind::single_step}));
+  EXPECT_EQ(wait_for_steps(1), 1);
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(live.steps.load(), 1) << "a paused run must not step by itself";
+  ASSERT_TRUE(commands.push({CommandKind::set_variable, torque, 0, -1, 0, 7.5}));
+  ASSERT_TRUE(commands.push({CommandKind::single_step}));
+  EXPECT_EQ(wait_for_steps(2), 2);
+  ASSERT_TRUE(commands.push({CommandKind::resume}));
+  EXPECT_GE(wait_for_steps(100), 100);
+  ASSERT_TRUE(commands.push({CommandKind::set_variable, 9999, 0, -1, 0, 1.0}));  // no such variable
+  ASSERT_TRUE(commands.push({CommandKind::stop}));
+  runner.join();
+  EXPECT_EQ(result.status, cadmus::run::RunStatus::stopped);
+  EXPECT_EQ(result.reason, "stopped from the monitor");
+  EXPECT_EQ(result.commands_refused, 1u);
+  const auto rows = lines_of(work_dir / "commands.csv");
+  ASSERT_GE(rows.size(), 4u);
+  EXPECT_NE(rows[3].find("set torque_command = 7.5"), std::string::npos) << rows[3];
+  EXPECT_EQ(cells(rows[2]).at(3), "5") << "the first step ran with the scenario's input";
+  EXPECT_EQ(cells(rows[3]).at(3), "7.5") << "the second with the commanded one";
 }
 
 }  // namespace

@@ -8,11 +8,13 @@
 #include <new>
 
 namespace cadmus::test {
-inline std::atomic<long> allocations{0};
+inline std::atomic<long> allocations{0};       // every thread's
+inline thread_local long thread_allocations = 0;  // the calling thread's only
 }  // namespace cadmus::test
 
 void* operator new(std::size_t size) {
   ++cadmus::test::allocations;
+  ++cadmus::test::thread_allocations;
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }

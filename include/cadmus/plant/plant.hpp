@@ -38,6 +38,10 @@ class Handle {
   [[nodiscard]] double get() const noexcept;
   void set(double value) noexcept;  // converted to the variable's type
   [[nodiscard]] bool valid() const noexcept { return address_ != nullptr; }
+  // True when both handles read and write the same element.
+  [[nodiscard]] bool same_storage(const Handle& other) const noexcept {
+    return address_ == other.address_;
+  }
 
  private:
   friend class Plant;

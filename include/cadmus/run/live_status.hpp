@@ -1,0 +1,39 @@
+// What a running executive shows the threads around it (the monitor): plain
+// atomics it updates after every step with relaxed stores, which readers
+// load without any lock. Histograms are coarse here (powers of two of
+// nanoseconds); the exact ones come with the run's result.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <bit>
+#include <cstdint>
+
+namespace cadmus::run {
+
+struct LiveHistogram {
+  static constexpr std::size_t bins = 40;  // bin b: [2^b, 2^(b+1)) ns; bin 0 also holds 0
+  std::array<std::atomic<std::uint64_t>, bins> counts{};
+
+  void add(std::int64_t ns) noexcept {
+    const auto v = static_cast<std::uint64_t>(ns < 1 ? 1 : ns);
+    const auto b = static_cast<std::size_t>(std::bit_width(v) - 1);
+    counts[b < bins ? b : bins - 1].fetch_add(1, std::memory_order_relaxed);
+  }
+};
+
+struct LiveStatus {
+  std::atomic<std::int64_t> steps{0};
+  std::atomic<double> simulated_s{0.0};
+  std::atomic<double> wall_s{0.0};       // since the run started
+  std::atomic<std::uint64_t> overruns{0};
+  std::atomic<std::uint64_t> missed_periods{0};
+  std::atomic<std::uint64_t> lost_records{0};
+  std::atomic<bool> paused{false};
+  std::atomic<bool> running{false};      // false before the first step and after the end
+  std::atomic<int> status{-1};           // RunStatus once ended, -1 while running
+  LiveHistogram compute;                  // per step
+  LiveHistogram latency;                  // realtime/scaled wake-up after the deadline
+};
+
+}  // namespace cadmus::run
