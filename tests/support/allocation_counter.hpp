@@ -3,6 +3,13 @@
 // exactly one source file per binary: it replaces the global operators.
 #pragma once
 
+// The replaced operator new takes its memory from malloc, so free() is the
+// matching release; GCC 12 cannot see that pairing once it inlines a delete
+// into a caller and warns (-Wmismatched-new-delete). For the whole test file.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
