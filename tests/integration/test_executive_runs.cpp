@@ -169,7 +169,7 @@ TEST_F(ExecutiveRuns, ASilentControllerEndsTheRunAsStalledWithTheRecordingComple
   std::string output;
   const fs::path scenario = source_dir / "tests" / "scenarios" / "spindle_silent_controller.yaml";
   EXPECT_EQ(cadmus_run(scenario, work_dir / "silent.csv", output), 2) << output;
-  EXPECT_NE(output.find("run stalled: no complete set of commands for 0.5"), std::string::npos) << output;
+  EXPECT_NE(output.find("run stalled: no complete set of commands for 1.5"), std::string::npos) << output;
   const auto rows = lines_of(work_dir / "silent.csv");
   ASSERT_EQ(rows.size(), 302u) << "header, the initial row and the 300 steps the controller drove";
   EXPECT_EQ(rows.back().rfind("0.3,", 0), 0u) << rows.back();
