@@ -22,3 +22,40 @@ add_custom_target(bench
   DEPENDS cadmus_bench
   USES_TERMINAL
   COMMENT "Benchmarking the steppers on the CNC plant")
+
+# Lockstep steps per second against a raw ping-pong of the same bytes (bench/run_links.sh):
+# the real executive, links and spindle plant (cadmus_core), a controller thread on the
+# firmware library and its Linux HAL (cadmus_fw_linux). A plain timed loop, no framework.
+find_package(Threads REQUIRED)
+add_executable(cadmus_bench_links bench_links.cpp link_lockstep.cpp link_raw_pingpong.cpp)
+target_include_directories(cadmus_bench_links PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cadmus_bench_links PRIVATE cadmus_core cadmus_fw_linux Threads::Threads cadmus_warnings)
+target_compile_definitions(cadmus_bench_links PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_custom_target(bench_links
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_links.sh $<TARGET_FILE:cadmus_bench_links>
+          ${CMAKE_CURRENT_BINARY_DIR}/links.json
+  DEPENDS cadmus_bench_links
+  USES_TERMINAL
+  COMMENT "Benchmarking lockstep steps per second over UDP and a pty")
+
+# Wake-up latency of a real-time run of the CNC plant against cyclictest (bench/run_realtime.sh;
+# needs root for SCHED_FIFO and Debian's rt-tests). About five minutes.
+add_custom_target(bench_realtime
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_realtime.sh $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_BINARY_DIR}/realtime
+  DEPENDS cadmus
+  USES_TERMINAL
+  COMMENT "Benchmarking real-time wake-up latency against cyclictest")
+
+# The binary log recorder at 32 channels x 10 kHz against the CSV recorder under the same
+# load (bench/run_recorder.sh DURATION_S; BENCHMARKS.md "Recorder"). A plain timed run.
+add_executable(cadmus_bench_recorder bench_recorder.cpp)
+target_include_directories(cadmus_bench_recorder PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cadmus_bench_recorder PRIVATE cadmus_core Threads::Threads cadmus_warnings)
+add_custom_target(bench_recorder
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_recorder.sh 600 $<TARGET_FILE:cadmus_bench_recorder>
+          ${CMAKE_CURRENT_BINARY_DIR}/recorder
+  DEPENDS cadmus_bench_recorder
+  USES_TERMINAL
+  COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the CSV peer")

@@ -2,6 +2,9 @@
 // registers are written and read), from which every side's byte counts follow (docs/protocols.md).
 #pragma once
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -31,11 +34,22 @@ struct CycleShape {
 };
 
 // Cycles run before the clock starts (caches, the first page faults, the scheduler's view of
-// the two threads), then the timed cycles.
-struct RunLength {
+// the two threads), then the timed cycles; and the CPU the controller's thread is pinned to
+// (-1: wherever the scheduler puts it).
+struct RunPlan {
   int warmup = 500;
-  int steps = 20000;
+  int steps = 10000;
+  int controller_cpu = -1;
 };
+
+// Pins the calling thread to `cpu` (nothing for -1). Returns false when refused.
+inline bool pin_to_cpu(int cpu) {
+  if (cpu < 0) return true;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  CPU_SET(cpu, &set);
+  return pthread_setaffinity_np(pthread_self(), sizeof set, &set) == 0;
+}
 
 struct Measurement {
   std::int64_t steps = 0;         // timed cycles completed
@@ -47,16 +61,16 @@ struct Measurement {
   [[nodiscard]] double steps_per_s() const { return seconds > 0.0 ? steps / seconds : 0.0; }
 };
 
-// Runs `cycle` (a callable returning false when a cycle failed) len.warmup times untimed, then
-// up to len.steps times on the clock, and fills m.steps and m.seconds.
+// Runs `cycle` (a callable returning false when a cycle failed) plan.warmup times untimed, then
+// up to plan.steps times on the clock, and fills m.steps and m.seconds.
 template <class Cycle>
-void run_timed(RunLength len, Cycle&& cycle, Measurement& m) {
-  for (int i = 0; i < len.warmup; ++i) {
+void run_timed(RunPlan plan, Cycle&& cycle, Measurement& m) {
+  for (int i = 0; i < plan.warmup; ++i) {
     if (!cycle()) return;
   }
   const auto start = std::chrono::steady_clock::now();
   std::int64_t done = 0;
-  while (done < len.steps && cycle()) ++done;
+  while (done < plan.steps && cycle()) ++done;
   m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   m.steps = done;
 }

@@ -22,8 +22,8 @@ CycleShape lockstep_cycle_shape(const LockstepSetup& setup);
 // Loads the scenario (compiling its plant into the cache when needed), opens its link (UDP on
 // 127.0.0.1 with an ephemeral port, or a pty pair with the link on the master), and runs the
 // executive in this thread against a controller thread that runs the control law over the
-// firmware's Protoc16 or UDP client: len.warmup cycles, then len.steps timed ones. The
+// firmware's Protoc16 or UDP client: plan.warmup cycles, then plan.steps timed ones. The
 // measurement's problem names any inconsistency (steps lost, resends, step index mismatches).
-Measurement lockstep_run(const LockstepSetup& setup, RunLength len);
+Measurement lockstep_run(const LockstepSetup& setup, RunPlan plan);
 
 }  // namespace cadmus::bench

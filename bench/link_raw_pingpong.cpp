@@ -80,7 +80,7 @@ std::string udp_responder(int fd, const CycleShape& shape, std::int64_t total) {
 }
 
 // The controller's side: one datagram out, one back, per cycle.
-void udp_requester(int fd, const CycleShape& shape, RunLength len, Measurement& m) {
+void udp_requester(int fd, const CycleShape& shape, RunPlan plan, Measurement& m) {
   const std::vector<std::uint8_t> out(shape.udp_request_bytes(), 0xa5);
   std::array<std::uint8_t, 2048> in{};
   auto cycle = [&] {
@@ -98,7 +98,7 @@ void udp_requester(int fd, const CycleShape& shape, RunLength len, Measurement& 
     }
     return true;
   };
-  if (cycle()) run_timed(len, cycle, m);  // the first exchange stands for the controller's y_0
+  if (cycle()) run_timed(plan, cycle, m);  // the first exchange stands for the controller's y_0
 }
 
 // ---- pty ----------------------------------------------------------------------------------
@@ -172,7 +172,7 @@ bool receive_round(int fd, std::size_t n, ByteCalls calls) {
 }
 
 // The controller's side on the slave: the rounds of one Protoc16 cycle.
-void pty_requester(int fd, const CycleShape& shape, RunLength len, ByteCalls calls, Measurement& m) {
+void pty_requester(int fd, const CycleShape& shape, RunPlan plan, ByteCalls calls, Measurement& m) {
   const auto rounds = shape.serial_rounds();
   auto cycle = [&] {
     for (const auto& [bytes_out, bytes_back] : rounds) {
@@ -183,7 +183,7 @@ void pty_requester(int fd, const CycleShape& shape, RunLength len, ByteCalls cal
     }
     return true;
   };
-  if (cycle()) run_timed(len, cycle, m);
+  if (cycle()) run_timed(plan, cycle, m);
 }
 
 void append_problem(Measurement& m, const std::string& problem) {
@@ -193,7 +193,7 @@ void append_problem(Measurement& m, const std::string& problem) {
 
 }  // namespace
 
-Measurement raw_udp_pingpong(const CycleShape& shape, RunLength len) {
+Measurement raw_udp_pingpong(const CycleShape& shape, RunPlan plan) {
   UniqueFd responder = udp_socket();
   const std::uint16_t port = bind_ephemeral(responder.get());
   UniqueFd requester = udp_socket();
@@ -202,22 +202,28 @@ Measurement raw_udp_pingpong(const CycleShape& shape, RunLength len) {
     throw Error(ErrorCode::invalid_argument, "raw UDP peer: cannot connect to port " + std::to_string(port));
   }
   Measurement m;
-  std::thread controller([&] { udp_requester(requester.get(), shape, len, m); });
-  const std::string problem = udp_responder(responder.get(), shape, 1 + len.warmup + len.steps);
+  std::thread controller([&] {
+    pin_to_cpu(plan.controller_cpu);
+    udp_requester(requester.get(), shape, plan, m);
+  });
+  const std::string problem = udp_responder(responder.get(), shape, 1 + plan.warmup + plan.steps);
   controller.join();
   append_problem(m, problem);
   return m;
 }
 
-Measurement raw_pty_pingpong(const CycleShape& shape, RunLength len, ByteCalls calls) {
+Measurement raw_pty_pingpong(const CycleShape& shape, RunPlan plan, ByteCalls calls) {
   PtyPair pty = open_pty_pair();
   make_raw(pty.master.get(), "master");
   UniqueFd slave(open(pty.slave_path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC));
   if (!slave.valid()) throw Error(ErrorCode::invalid_argument, "raw pty peer: cannot open " + pty.slave_path);
   make_raw(slave.get(), pty.slave_path);
   Measurement m;
-  std::thread controller([&] { pty_requester(slave.get(), shape, len, calls, m); });
-  const std::string problem = pty_responder(pty.master.get(), shape, 1 + len.warmup + len.steps);
+  std::thread controller([&] {
+    pin_to_cpu(plan.controller_cpu);
+    pty_requester(slave.get(), shape, plan, calls, m);
+  });
+  const std::string problem = pty_responder(pty.master.get(), shape, 1 + plan.warmup + plan.steps);
   controller.join();
   append_problem(m, problem);
   return m;

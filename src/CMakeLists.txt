@@ -24,6 +24,11 @@ add_library(cadmus_core SHARED
 )
 target_include_directories(cadmus_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(cadmus_core PRIVATE cadmus_warnings Eigen3::Eigen yaml-cpp fmt::fmt ${CMAKE_DL_LIBS})
+# The recording's MAT export (libmatio) and its chunk checksums (zlib's crc32).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+find_package(ZLIB REQUIRED)
+target_link_libraries(cadmus_core PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 # Generated plants are compiled against the public headers where they are.
 target_compile_definitions(cadmus_core PRIVATE CADMUS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"
   CADMUS_LIBRARY_DIR="$<TARGET_FILE_DIR:cadmus_core>"

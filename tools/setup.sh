@@ -10,9 +10,15 @@ packages=(
   libbenchmark-dev                        # bench/
   libeigen3-dev                           # matrix exponential for ZOH
   libboost-dev                            # Boost.Odeint, benchmark peer only
+  rt-tests                                # cyclictest, the real-time benchmark's peer
   libcli11-dev libfmt-dev                 # command line, formatting
   libyaml-cpp-dev                         # plant and scenario files, with line marks
   python3 python3-numpy python3-scipy     # independent references in tests
+  libmatio-dev zlib1g-dev                 # MAT export; the recording's chunk checksums
+  octave                                  # octave-cli loads the MAT exports in tests
+  nlohmann-json3-dev                      # the monitor's JSON (header-only)
+  nodejs                                  # the monitor UI's build (npm comes with this image's nodejs)
+  chromium                                # browser tests of the monitor UI (headless)
 )
 
 missing=()

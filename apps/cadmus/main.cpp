@@ -6,6 +6,7 @@
 
 #include "cadmus/error.hpp"
 #include "demo_spindle.hpp"
+#include "export_command.hpp"
 #include "generate_cutting_forces.hpp"
 #include "plant_commands.hpp"
 #include "scenario/parse_scenario.hpp"
@@ -57,18 +58,26 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--record", run.record_csv, "write every step to this CSV file");
   run_cmd->add_option("--timing-json", timing_json, "a scenario: write timing statistics here");
   run_cmd->add_flag("--check", check_only, "a scenario: check it and its plant, do not run");
+  bool monitor = false;
+  int monitor_port = -1;
+  run_cmd->add_flag("--monitor", monitor, "a scenario: serve the browser monitor on 127.0.0.1");
+  run_cmd->add_option("--monitor-port", monitor_port, "a scenario: the monitor's port (0: any free)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+
+  cadmus::app::ExportOptions export_options;
+  auto* export_cmd = cadmus::app::add_export_subcommand(app, export_options);
 
   CLI11_PARSE(app, argc, argv);
   try {
     if (spindle_cmd->parsed()) return cadmus::app::run_spindle_demo(spindle);
     if (cutting_cmd->parsed()) return cadmus::app::run_cutting_forces(cutting);
     if (check_cmd->parsed()) return cadmus::app::check_command(plant_file);
+    if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
       if (cadmus::scenario::looks_like_scenario(run.file)) {
-        return cadmus::app::run_scenario_command(
-            {run.file, run.duration_s, run.record_csv, timing_json, run.sets, check_only});
+        return cadmus::app::run_scenario_command({run.file, run.duration_s, run.record_csv, timing_json,
+                                                  run.sets, check_only, monitor, monitor_port});
       }
       if (!offline) {
         fmt::print(stderr, "cadmus: error: {} is a plant, which runs with --offline --duration S; "

@@ -13,13 +13,19 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <thread>
 
 #include "cadmus/error.hpp"
 #include "cadmus/link/link.hpp"
 #include "cadmus/link/register_map.hpp"
 #include "cadmus/link/serial_link.hpp"
 #include "cadmus/link/udp_link.hpp"
+#include "cadmus/monitor/monitor_server.hpp"
+#include "cadmus/run/command_queue.hpp"
+#include "cadmus/run/live_status.hpp"
 #include "cadmus/plant/plant.hpp"
+#include "cadmus/record/log_recorder.hpp"
+#include "export_command.hpp"
 #include "plant_commands.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
@@ -216,11 +222,50 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     link = open_link(*spec, *map);
   }
   const auto layout = run::record_layout(*spec, *plant, *resolved);
+  // Every recording is the binary log (readable after a crash, docs/recording.md);
+  // a .csv is also written as the run goes, a .mat or .dat exported from the
+  // log at the end.
   std::unique_ptr<run::CsvRecorder> recorder;
+  std::unique_ptr<record::LogRecorder> log;
   std::vector<run::RecordSink*> sinks;
+  const fs::path record_path = spec->record.file;
+  const std::string record_format = record_path.extension().string();
+  fs::path log_path;
   if (!spec->record.file.empty()) {
-    recorder = std::make_unique<run::CsvRecorder>(spec->record.file, layout, plant->variables());
-    sinks.push_back(recorder.get());
+    if (record_format != ".csv" && record_format != ".mat" && record_format != ".dat" &&
+        record_format != ".cadlog") {
+      throw Error(ErrorCode::invalid_argument, "recording '" + spec->record.file +
+                                                   "': the name must end in .csv, .mat, .dat or .cadlog");
+    }
+    log_path = record_format == ".cadlog" ? record_path : fs::path(spec->record.file + ".cadlog");
+    log = std::make_unique<record::LogRecorder>(log_path, layout, plant->variables());
+    sinks.push_back(log.get());
+    if (record_format == ".csv") {
+      recorder = std::make_unique<run::CsvRecorder>(spec->record.file, layout, plant->variables());
+      sinks.push_back(recorder.get());
+    }
+  }
+  // The monitor, when asked for: one more sink, the source of commands.
+  run::LiveStatus live;
+  run::CommandQueue commands;
+  std::unique_ptr<monitor::MonitorServer> monitor;
+  if (options.monitor) spec->monitor.enabled = true;
+  if (options.monitor_port >= 0) spec->monitor.port = options.monitor_port;
+  if (spec->monitor.enabled) {
+    monitor::MonitorOptions mo;
+    mo.bind_address = spec->monitor.bind_address;
+    mo.port = spec->monitor.port;
+    mo.token = spec->monitor.token;
+    mo.stream_rate_hz = spec->monitor.rate_hz;
+    mo.web_root = CADMUS_WEB_ROOT;
+    for (const auto& b : spec->link.registers) {
+      if (b.spec.direction == link::Direction::sensor) {
+        mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});
+      }
+    }
+    monitor = std::make_unique<monitor::MonitorServer>(mo, layout, plant->variables(), commands, live);
+    sinks.push_back(&monitor->sink());
+    fmt::print("monitor: {}\n", monitor->url());
   }
   std::unique_ptr<run::ControllerProcess> controller;
   if (spec->controller) {
@@ -243,6 +288,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   eo.clock = spec->clock;
   eo.interrupt = &interrupted;
   eo.record_every = static_cast<std::uint64_t>(spec->record.every);
+  eo.commands = monitor ? &commands : nullptr;
+  eo.live = &live;
+  eo.start_paused = spec->monitor.enabled && spec->monitor.start_paused;
   run::Executive executive(*plant, *resolved, link.link.get(), map.get(), sinks, eo);
   auto result = executive.run();
   result.warnings = warnings;
@@ -265,9 +313,28 @@ int run_scenario_command(const ScenarioRunOptions& options) {
                controller->finish(spec->controller->exit_timeout_s));
   }
   print_summary(*spec, *plant, *resolved, result, link_name, link_counters, map.get());
-  if (recorder) fmt::print("  recorded {} rows to {} ({} lost)\n", recorder->written(),
-                           recorder->file().string(), result.lost_records);
+  if (log) {
+    fmt::print("  recorded {} steps to {} ({} lost)\n", log->written(), log_path.string(), log->lost());
+    if (log->failed()) fmt::print("  recording failed: {}\n", log->failure());
+  }
+  if (recorder) fmt::print("  and as CSV to {}\n", recorder->file().string());
+  if (log && (record_format == ".mat" || record_format == ".dat")) {
+    app::ExportOptions eo;
+    eo.log = log_path.string();
+    eo.format = record_format.substr(1);
+    eo.out = record_format == ".dat" ? (record_path.parent_path() / record_path.stem()).string()
+                                     : record_path.string();
+    export_command(eo);
+  }
   if (!options.timing_json.empty()) write_timing_json(options.timing_json, result);
+  if (monitor && spec->monitor.linger_s > 0) {
+    fmt::print("monitor: serving the ended run for {} s more at {}\n", spec->monitor.linger_s, monitor->url());
+    std::fflush(stdout);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec->monitor.linger_s);
+    while (std::chrono::steady_clock::now() < end && !interrupted.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  }
   switch (result.status) {
     case run::RunStatus::failed: return 1;
     case run::RunStatus::stalled: return 2;

@@ -14,6 +14,8 @@ struct ScenarioRunOptions {
   std::string timing_json;        // write the timing statistics here
   std::vector<std::string> sets;  // name=value before the first step
   bool check_only = false;        // check the scenario and its plant, do not run
+  bool monitor = false;           // serve the browser monitor (as `monitor:` in the scenario)
+  int monitor_port = -1;          // >= 0 overrides the scenario's monitor port
 };
 
 int run_scenario_command(const ScenarioRunOptions& options);

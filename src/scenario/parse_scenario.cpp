@@ -15,7 +15,7 @@ using plantdef::YamlReader;
 
 const std::vector<std::string> top_fields = {
     "plant", "description", "parameters", "initial", "inputs", "clock", "link", "registers",
-    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller"};
+    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller", "monitor"};
 
 class Parser : private YamlReader {
  public:
@@ -36,6 +36,7 @@ class Parser : private YamlReader {
   void actions(const YAML::Node& e, Event& ev);
   void record(const YAML::Node& n, RecordSpec& r);
   void controller(const YAML::Node& n, ScenarioSpec& s);
+  void monitor(const YAML::Node& n, MonitorSpec& m);
   std::optional<std::int64_t> integer(const YAML::Node& n, const std::string& what);
   template <class T>
   void choose(const YAML::Node& n, const std::string& what,
@@ -443,6 +444,25 @@ void Parser::controller(const YAML::Node& n, ScenarioSpec& s) {
   s.controller = c;
 }
 
+void Parser::monitor(const YAML::Node& n, MonitorSpec& m) {
+  if (n.IsScalar()) {  // `monitor: true`
+    m.enabled = scalar(n, "monitor").value_or("false") == "true";
+    return;
+  }
+  if (!expect_map(n, "monitor")) return;
+  check_fields(n, {"bind", "port", "token", "rate", "start_paused", "linger"}, "monitor");
+  m.enabled = true;
+  if (const auto b = n["bind"]) m.bind_address = scalar(b, "monitor bind address").value_or("127.0.0.1");
+  if (const auto p = n["port"]) {
+    m.port = static_cast<int>(integer(p, "monitor port").value_or(0));
+    if (m.port < 0 || m.port > 65535) error(p, "monitor port must be 0 (any free port) to 65535");
+  }
+  if (const auto t = n["token"]) m.token = scalar(t, "monitor token").value_or("");
+  if (const auto r = n["rate"]) m.rate_hz = number(r, "monitor rate").value_or(30.0);
+  if (const auto p = n["start_paused"]) m.start_paused = scalar(p, "start_paused").value_or("false") == "true";
+  if (const auto l = n["linger"]) m.linger_s = number(l, "monitor linger").value_or(0.0);
+}
+
 void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
   if (!root.IsMap()) {
     error(root, "a scenario file must be a mapping with plant, clock, link, ...");
@@ -487,6 +507,7 @@ void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
   if (const auto n = root["seed"]) s.seed = static_cast<std::uint64_t>(integer(n, "seed").value_or(1));
   if (const auto n = root["events"]) events(n, s.events);
   if (const auto n = root["controller"]) controller(n, s);
+  if (const auto n = root["monitor"]) monitor(n, s.monitor);
   if (!s.link.registers.empty() && s.link.transport == Transport::none) {
     error(root["registers"], "registers need a link: add link: {transport: serial or udp, ...}");
   }

@@ -134,6 +134,16 @@ struct ControllerSpec {
   double exit_timeout_s = 5.0;
 };
 
+struct MonitorSpec {
+  bool enabled = false;
+  std::string bind_address = "127.0.0.1";
+  int port = 0;  // 0: any free port, printed at the start
+  std::string token;
+  double rate_hz = 30.0;
+  bool start_paused = false;
+  double linger_s = 0.0;  // keep serving this long after the run ends, for a last look
+};
+
 struct ScenarioSpec {
   std::string file;
   std::string folder;  // relative paths are taken from here
@@ -151,6 +161,7 @@ struct ScenarioSpec {
   std::uint64_t seed = 1;
   std::vector<Event> events;
   std::optional<ControllerSpec> controller;
+  MonitorSpec monitor;
 };
 
 }  // namespace cadmus::scenario

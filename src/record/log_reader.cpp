@@ -1,0 +1,242 @@
+#include "cadmus/record/log_reader.hpp"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "byte_codec.hpp"
+#include "cadmus/error.hpp"
+#include "cadmus/record/log_format.hpp"
+#include "log_header.hpp"
+
+namespace cadmus::record {
+
+using detail::get_f64;
+using detail::get_le;
+
+// The file, read front to back through one reusable buffer, so that a long
+// log costs its records' memory once, not twice.
+class LogReader::Source {
+ public:
+  explicit Source(const std::filesystem::path& path) : path_(path) {
+    file_ = std::fopen(path.c_str(), "rb");
+    if (!file_) fail("cannot open (" + std::string(std::strerror(errno)) + ")", 0);
+    std::error_code ec;
+    size_ = std::filesystem::file_size(path, ec);
+    if (ec) fail("cannot read its size (" + ec.message() + ")", 0);
+  }
+  ~Source() { std::fclose(file_); }
+  Source(const Source&) = delete;
+  Source& operator=(const Source&) = delete;
+
+  // The next n bytes, or nullptr when fewer than n are left (nothing consumed).
+  const unsigned char* take(std::size_t n) {
+    if (n > left()) return nullptr;
+    buffer_.resize(n);
+    if (n > 0 && std::fread(buffer_.data(), 1, n, file_) != n) {
+      fail("read failed (" + std::string(std::strerror(errno)) + ")", offset_);
+    }
+    offset_ += n;
+    return buffer_.data();
+  }
+
+  [[nodiscard]] std::uint64_t offset() const noexcept { return offset_; }
+  [[nodiscard]] std::uint64_t size() const noexcept { return size_; }
+  [[nodiscard]] std::uint64_t left() const noexcept { return size_ - offset_; }
+  [[nodiscard]] std::string context() const { return "recording '" + path_.string() + "'"; }
+
+  [[noreturn]] void fail(const std::string& why, std::uint64_t at) const {
+    throw Error(ErrorCode::invalid_argument,
+                context() + ": " + why + " at offset " + std::to_string(at));
+  }
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* file_ = nullptr;
+  std::uint64_t size_ = 0;
+  std::uint64_t offset_ = 0;
+  std::vector<unsigned char> buffer_;
+};
+
+namespace {
+
+std::string hex32(std::uint32_t v) {
+  char text[11];
+  std::snprintf(text, sizeof text, "0x%08x", v);
+  return text;
+}
+
+run::EventRecord decode_event(const unsigned char* in) {
+  run::EventRecord e;
+  e.step = static_cast<std::int64_t>(get_le(in, 8));
+  e.time_s = get_f64(in + 8);
+  e.value = get_f64(in + 16);
+  e.index = static_cast<std::uint32_t>(get_le(in + 24, 4));
+  e.element = static_cast<std::uint32_t>(get_le(in + 28, 4));
+  e.register_id = static_cast<std::int32_t>(static_cast<std::uint32_t>(get_le(in + 32, 4)));
+  e.fault = static_cast<std::int32_t>(static_cast<std::uint32_t>(get_le(in + 36, 4)));
+  e.kind = static_cast<run::EventKind>(in[40]);
+  return e;
+}
+
+LogEnd decode_end(const unsigned char* in) {
+  LogEnd end;
+  end.records_written = get_le(in, 8);
+  end.records_lost = get_le(in + 8, 8);
+  end.events_written = get_le(in + 16, 8);
+  end.events_lost = get_le(in + 24, 8);
+  end.end_unix_ns = static_cast<std::int64_t>(get_le(in + 32, 8));
+  return end;
+}
+
+}  // namespace
+
+LogReader::LogReader(const std::filesystem::path& file) : path_(file) {
+  Source in(file);
+  read_header(in);
+  valid_bytes_ = in.offset();
+  while (read_chunk(in)) valid_bytes_ = in.offset();
+  ignored_bytes_ = in.size() - valid_bytes_;
+  if (ignored_bytes_ > 0 && tail_problem_.empty()) {
+    tail_problem_ = std::to_string(ignored_bytes_) + " bytes after the end marker at offset " +
+                    std::to_string(valid_bytes_);
+  }
+}
+
+void LogReader::read_header(Source& in) {
+  const unsigned char* pre = in.take(log_preamble_bytes);
+  if (!pre) {
+    in.fail("header truncated: the file has " + std::to_string(in.size()) + " bytes, fewer than " +
+                std::to_string(log_preamble_bytes),
+            in.size());
+  }
+  if (std::memcmp(pre, log_magic, sizeof log_magic) != 0)
+    in.fail("not a Cadmus log: bad magic (expected \"CADMUSLG\")", 0);
+  const auto version = static_cast<std::uint16_t>(get_le(pre + 8, 2));
+  if (version != log_format_version) {
+    in.fail("format version " + std::to_string(version) +
+                " is not supported (this reader: " + std::to_string(log_format_version) + ")",
+            8);
+  }
+  const auto body_bytes = static_cast<std::uint32_t>(get_le(pre + 12, 4));
+  std::vector<unsigned char> block(pre, pre + log_preamble_bytes);
+  const unsigned char* rest = in.take(std::size_t{body_bytes} + 4);
+  if (!rest) {
+    in.fail("header truncated: its body of " + std::to_string(body_bytes) +
+                " bytes and checksum run past the end of the file (" + std::to_string(in.size()) +
+                " bytes)",
+            log_preamble_bytes);
+  }
+  block.insert(block.end(), rest, rest + body_bytes);
+  const auto stored = static_cast<std::uint32_t>(get_le(rest + body_bytes, 4));
+  const std::uint32_t computed = crc32(block);
+  if (stored != computed) {
+    in.fail(
+        "header checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")",
+        log_preamble_bytes + body_bytes);
+  }
+  header_ = detail::decode_header_body(block.data() + log_preamble_bytes, body_bytes, in.context());
+  header_.version = version;
+}
+
+bool LogReader::stop_at(std::uint64_t offset, std::string problem) {
+  tail_problem_ = "chunk " + std::to_string(chunks_) + " at offset " + std::to_string(offset) +
+                  ": " + std::move(problem);
+  return false;
+}
+
+namespace {
+
+struct ChunkHead {
+  std::uint32_t magic, sequence, count, payload;
+  std::uint16_t type;
+};
+
+ChunkHead decode_head(const unsigned char* h) {
+  return {static_cast<std::uint32_t>(get_le(h, 4)), static_cast<std::uint32_t>(get_le(h + 4, 4)),
+          static_cast<std::uint32_t>(get_le(h + 12, 4)),
+          static_cast<std::uint32_t>(get_le(h + 16, 4)),
+          static_cast<std::uint16_t>(get_le(h + 8, 2))};
+}
+
+// Why a chunk with this head cannot be the next one, or empty.
+std::string head_problem(const ChunkHead& h, std::uint64_t expected_sequence,
+                         std::size_t record_size) {
+  if (h.magic != chunk_magic) return "bad magic " + hex32(h.magic);
+  if (h.sequence != expected_sequence) {
+    return "sequence number " + std::to_string(h.sequence) + ", expected " +
+           std::to_string(expected_sequence);
+  }
+  std::uint64_t expected = 0;
+  switch (static_cast<ChunkType>(h.type)) {
+    case ChunkType::records:
+      expected = std::uint64_t{h.count} * record_size * 8;
+      break;
+    case ChunkType::events:
+      expected = std::uint64_t{h.count} * event_bytes;
+      break;
+    case ChunkType::end:
+      expected = end_payload_bytes;
+      break;
+    default:
+      return "unknown chunk type " + std::to_string(h.type);
+  }
+  if (h.payload == expected) return {};
+  return "payload of " + std::to_string(h.payload) + " bytes, expected " +
+         std::to_string(expected) + " for its count " + std::to_string(h.count);
+}
+
+}  // namespace
+
+bool LogReader::read_chunk(Source& in) {
+  if (in.left() == 0 || end_) return false;
+  const std::uint64_t at = in.offset();
+  const unsigned char* h = in.take(chunk_header_bytes);
+  if (!h) {
+    return stop_at(at, "truncated: " + std::to_string(in.left()) + " of its " +
+                           std::to_string(chunk_header_bytes) + " header bytes");
+  }
+  unsigned char head[chunk_header_bytes];
+  std::memcpy(head, h, chunk_header_bytes);  // take() reuses its buffer for the payload
+  const ChunkHead c = decode_head(head);
+  if (auto problem = head_problem(c, chunks_, record_size()); !problem.empty())
+    return stop_at(at, std::move(problem));
+  const unsigned char* body = in.take(std::size_t{c.payload} + chunk_crc_bytes);
+  if (!body) {
+    return stop_at(at, "truncated: " + std::to_string(in.left()) + " of its " +
+                           std::to_string(c.payload + chunk_crc_bytes) +
+                           " payload and checksum bytes");
+  }
+  const auto stored = static_cast<std::uint32_t>(get_le(body + c.payload, 4));
+  const std::uint32_t computed = crc32({body, c.payload}, crc32({head, chunk_header_bytes}));
+  if (stored != computed) {
+    return stop_at(
+        at, "checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")");
+  }
+  decode_payload(static_cast<ChunkType>(c.type), c.count, body);
+  ++chunks_;
+  return true;
+}
+
+void LogReader::decode_payload(ChunkType type, std::uint32_t count, const unsigned char* body) {
+  if (type == ChunkType::records) {
+    const std::size_t values = std::size_t{count} * record_size();
+    const std::size_t at = records_.size();
+    records_.resize(at + values);
+    for (std::size_t i = 0; i < values; ++i) records_[at + i] = get_f64(body + 8 * i);
+  } else if (type == ChunkType::events) {
+    for (std::uint32_t i = 0; i < count; ++i)
+      events_.push_back(decode_event(body + i * event_bytes));
+  } else {
+    end_ = decode_end(body);
+  }
+}
+
+std::vector<double> LogReader::column(std::size_t position) const {
+  std::vector<double> values(record_count());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    values[i] = records_[i * record_size() + position];
+  return values;
+}
+
+}  // namespace cadmus::record

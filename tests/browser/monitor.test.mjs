@@ -1,0 +1,164 @@
+// The monitor's UI in headless Chromium against a real running plant: the fixture
+// (monitor_fixture.cpp) steps the spindle in real time with a MonitorServer; this test
+// opens the printed URL with playwright-core, sees plotted data arrive, changes the
+// torque command from the UI, sees the speed respond in both directions, pauses and
+// resumes, saves a screenshot, and stops the run from the UI. Every wait is bounded.
+// Run by ctest (tests/integration/monitor.cmake), which sets the CADMUS_* variables.
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+import { test } from 'node:test';
+
+function setting(name) {
+  const value = process.env[name];
+  if (!value) throw new Error(`${name} is not set: run this test through ctest`);
+  return value;
+}
+
+const require = createRequire(path.join(setting('CADMUS_NODE_MODULES'), 'index.js'));
+const { chromium } = require('playwright-core');
+
+// The flags this machine's Chromium needs: no sandbox as root, no GPU, and nothing that
+// reaches for the network on its own.
+const chromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--enable-unsafe-swiftshader'];
+
+// Starts the fixture and resolves with its URL once it has printed it (it compiles the
+// plant first, which takes a while on a cold cache).
+function startFixture(seconds) {
+  const child = spawn(setting('CADMUS_FIXTURE'),
+    [setting('CADMUS_PLANT_YAML'), setting('CADMUS_PLANT_CACHE'), setting('CADMUS_WEB_ROOT'), String(seconds)],
+    { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const url = new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no URL from the fixture in 150 s:\n${output}`)), 150_000);
+    const take = (chunk) => {
+      output += chunk;
+      const m = output.match(/monitor: (http:\/\/\S+)/);
+      if (m) {
+        clearTimeout(timer);
+        resolve(m[1]);
+      }
+    };
+    child.stdout.on('data', take);
+    child.stderr.on('data', take);
+    exited.then((code) => reject(new Error(`the fixture exited (${code}) before its URL:\n${output}`)));
+  });
+  return { child, url, exited, output: () => output };
+}
+
+test('the monitor plots a running plant, and the plant answers the UI', { timeout: 280_000 }, async (t) => {
+  const fixture = startFixture(150);
+  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
+  let context;
+  t.after(async () => {
+    await context?.close().catch(() => {});
+    if (fixture.child.exitCode === null) fixture.child.kill('SIGTERM');
+    rmSync(profile, { recursive: true, force: true });
+  });
+  const url = await fixture.url;
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: setting('CADMUS_CHROMIUM'),
+    headless: true,
+    args: chromiumFlags,
+    viewport: { width: 1500, height: 950 },
+  });
+  const page = context.pages()[0] || (await context.newPage());
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  page.on('dialog', (d) => d.accept()); // "End the run now?"
+  await page.goto(url);
+
+  // Data arrives and is plotted: the first plot's points grow.
+  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  const before = await page.evaluate(() => window.cadmusMonitor.plots.points(0));
+  await page.waitForFunction((n) => window.cadmusMonitor.plots.points(0) > n + 10, before, { timeout: 20_000 });
+  assert.equal(await page.textContent('#plant-name').then((s) => s.startsWith('spindle_ode')), true);
+  const omegaCell = page.locator('td.value[data-column="omega"]');
+  await page.waitForFunction(() => document.querySelector('td.value[data-column="omega"]').textContent !== '', null,
+    { timeout: 5_000 });
+
+  // An input changed from the UI: the spindle speeds up.
+  await page.selectOption('#edit-variable', 'torque_command');
+  await page.fill('#edit-value', '30');
+  await page.click('#btn-set');
+  await page.waitForFunction(() => document.querySelector('#command-reply').textContent.includes('set torque_command = 30'),
+    null, { timeout: 5_000 });
+  await page.waitForFunction(() => window.cadmusMonitor.latest('omega') > 100, null, { timeout: 30_000 });
+  await page.waitForFunction(() => Number(document.querySelector('td.value[data-column="omega"]').textContent) > 100, null,
+    { timeout: 5_000 });
+  await page.waitForFunction(() => [...document.querySelectorAll('#event-list li')]
+    .some((li) => li.textContent.includes('set torque_command = 30')), null, { timeout: 5_000 });
+
+  // A value the input cannot take is refused, with the reason shown.
+  await page.fill('#edit-value', '100');
+  await page.click('#btn-set');
+  await page.waitForFunction(() => document.querySelector('#command-reply').textContent.includes('outside'), null,
+    { timeout: 5_000 });
+
+  // Reversed: the speed turns round and falls.
+  await page.fill('#edit-value', '-30');
+  await page.click('#btn-set');
+  const high = await page.evaluate(() => window.cadmusMonitor.latest('omega'));
+  await page.waitForFunction((w) => window.cadmusMonitor.latest('omega') < w - 50, high, { timeout: 30_000 });
+
+  // Pause holds the run still; resume lets it go on.
+  await page.click('#btn-pause');
+  await page.waitForFunction(() => document.querySelector('#run-state').textContent === 'paused', null,
+    { timeout: 10_000 });
+  await page.click('#btn-resume');
+  await page.waitForFunction(() => document.querySelector('#run-state').textContent === 'running', null,
+    { timeout: 10_000 });
+
+  // The timing panel shows the live status.
+  await page.waitForFunction(() => Number(document.querySelector('#timing-table tr[data-key="steps"] td')?.textContent) > 0,
+    null, { timeout: 5_000 });
+  await page.screenshot({ path: path.join(setting('CADMUS_BROWSER_OUT'), 'monitor.png'), fullPage: true });
+  console.log(`omega now ${await omegaCell.textContent()} rad/s; screenshot in ${setting('CADMUS_BROWSER_OUT')}`);
+
+  // Freeze holds the drawn data still while frames keep arriving; unfreezing catches up.
+  await page.click('#btn-freeze');
+  const held = await page.evaluate(() => window.cadmusMonitor.plots.points(0));
+  const frames = await page.evaluate(() => window.cadmusMonitor.frames);
+  await page.waitForFunction((f) => window.cadmusMonitor.frames > f + 10, frames, { timeout: 10_000 });
+  assert.equal(await page.evaluate(() => window.cadmusMonitor.plots.points(0)), held, 'a frozen plot took data');
+  await page.click('#btn-freeze');
+  await page.waitForFunction((n) => window.cadmusMonitor.plots.points(0) > n, held, { timeout: 10_000 });
+
+  // A wheel over a plot zooms and stops following; a double-click goes back to live.
+  const box = await page.locator('.plot .u-over').first().boundingBox();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.wheel(0, -300);
+  await page.waitForFunction(() => window.cadmusMonitor.plots.following === false, null, { timeout: 5_000 });
+  await page.mouse.dblclick(box.x + box.width / 2, box.y + box.height / 2);
+  await page.waitForFunction(() => window.cadmusMonitor.plots.following === true, null, { timeout: 5_000 });
+
+  // Two plots, omega on the second: remembered across a reload.
+  await page.selectOption('#plot-count', '2');
+  await page.selectOption('tr[data-column="omega"] select', { value: '1' }); // plot 2
+  await page.waitForFunction(() => document.querySelectorAll('#plots .plot').length === 2, null, { timeout: 5_000 });
+  await page.reload();
+  await page.waitForFunction(() => window.cadmusMonitor?.frames > 0, null, { timeout: 20_000 });
+  assert.equal(await page.inputValue('#plot-count'), '2');
+  assert.equal(await page.inputValue('tr[data-column="omega"] select'), '1');
+  assert.equal(await page.locator('#plots .plot').count(), 2);
+
+  // The CNC view names the axes this plant does not have, and draws anyway.
+  await page.selectOption('#view3d-kind', 'cnc');
+  await page.waitForFunction(() => document.querySelector('#view3d-missing').textContent.includes('pos_x'), null,
+    { timeout: 5_000 });
+  await page.screenshot({ path: path.join(setting('CADMUS_BROWSER_OUT'), 'monitor-cnc.png'), fullPage: true });
+  await page.selectOption('#view3d-kind', 'antenna');
+
+  // Stop from the UI ends the fixture's run cleanly.
+  await page.click('#btn-stop');
+  const code = await Promise.race([fixture.exited, new Promise((r) => setTimeout(() => r('timeout'), 20_000))]);
+  assert.equal(code, 0, fixture.output());
+  assert.match(fixture.output(), /fixture: stopped/);
+  assert.deepEqual(problems, [], 'no script errors on the page');
+});

@@ -1,0 +1,25 @@
+# The browser monitor end to end (docs/monitor.md): a real plant stepped in real time
+# with a MonitorServer (browser/monitor_fixture.cpp), and headless Chromium driven by
+# playwright-core (browser/monitor.test.mjs) loading the built UI against it. Registered
+# only where node, Chromium and the built UI are; the screenshot lands in
+# ${PROJECT_BINARY_DIR}/tests/browser.
+add_executable(monitor_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/monitor_fixture.cpp)
+target_link_libraries(monitor_fixture PRIVATE cadmus_core cadmus_warnings)
+target_include_directories(monitor_fixture PRIVATE ${PROJECT_SOURCE_DIR}/src)
+
+find_program(CADMUS_NODE node)
+find_program(CADMUS_CHROMIUM NAMES chromium chromium-browser PATHS /usr/bin)
+if(NOT CADMUS_NODE OR NOT CADMUS_CHROMIUM OR NOT TARGET cadmus_web)
+  message(STATUS "browser tests skipped: need node (${CADMUS_NODE}), chromium (${CADMUS_CHROMIUM}) "
+                 "and npm to build the UI")
+  return()
+endif()
+
+set(browser_out ${PROJECT_BINARY_DIR}/tests/browser)
+file(MAKE_DIRECTORY ${browser_out})
+add_test(NAME browser_monitor
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/monitor.test.mjs)
+set_tests_properties(browser_monitor PROPERTIES
+  LABELS browser
+  TIMEOUT 300
+  ENVIRONMENT "CADMUS_FIXTURE=$<TARGET_FILE:monitor_fixture>;CADMUS_PLANT_YAML=${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml;CADMUS_PLANT_CACHE=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_WEB_ROOT=${CADMUS_WEB_ROOT};CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out}")
