@@ -33,3 +33,8 @@ add_test(NAME scenario_bad_files
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/scenario_bad.sh $<TARGET_FILE:cadmus>
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/bad ${PLANT_CACHE})
 set_tests_properties(scenario_bad_files PROPERTIES LABELS integration)
+
+add_test(NAME record_sigkill_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_sigkill.sh $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_realtime_long.yaml ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(record_sigkill_run PROPERTIES LABELS integration TIMEOUT 60)
