@@ -34,6 +34,8 @@ test: build
 
 bench: build
 	@bench/run_steppers.sh $(BUILD)/bench/cadmus_bench $(BUILD)/bench/steppers.json
+	@bench/run_links.sh $(BUILD)/bench/cadmus_bench_links $(BUILD)/bench/links.json
+	@bench/run_realtime.sh $(BUILD)/apps/cadmus/cadmus $(BUILD)/bench/realtime
 
 clean:
 	rm -rf $(BUILD)

@@ -40,7 +40,7 @@ add_custom_target(bench_links
   COMMENT "Benchmarking lockstep steps per second over UDP and a pty")
 
 # Wake-up latency of a real-time run of the CNC plant against cyclictest (bench/run_realtime.sh;
-# needs root for SCHED_FIFO and Debian's rt-tests). About five minutes.
+# needs root for SCHED_FIFO and Debian's rt-tests). About 4.5 minutes.
 add_custom_target(bench_realtime
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_realtime.sh $<TARGET_FILE:cadmus>
           ${CMAKE_CURRENT_BINARY_DIR}/realtime

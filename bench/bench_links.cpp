@@ -33,14 +33,15 @@ struct Options {
 };
 
 void usage(const char* program) {
-  std::fprintf(stderr,
-               "usage: %s [--steps N] [--warmup N] [--repetitions R] [--json FILE]\n"
-               "          [--only udp|pty|udp/lockstep|udp/raw|pty/lockstep|pty/raw|pty/raw_per_byte]\n"
-               "          [--placement split|same|free]\n"
-               "  defaults: --steps 10000 --warmup 500 --repetitions 11 --placement split\n"
-               "  split: the simulator's side on CPU 0, the controller's on CPU 1; same: both on CPU 0;\n"
-               "  free: no pinning\n",
-               program);
+  std::fprintf(
+      stderr,
+      "usage: %s [--steps N] [--warmup N] [--repetitions R] [--json FILE]\n"
+      "          [--only udp|pty|udp/lockstep|udp/raw|pty/lockstep|pty/raw|pty/raw_per_byte]\n"
+      "          [--placement split|same|free]\n"
+      "  defaults: --steps 10000 --warmup 500 --repetitions 11 --placement split\n"
+      "  split: the simulator's side on CPU 0, the controller's on CPU 1; same: both on CPU 0;\n"
+      "  free: no pinning\n",
+      program);
 }
 
 bool positive_int(const char* text, int& out) {
@@ -68,8 +69,9 @@ bool parse_options(int argc, char** argv, Options& o) {
       o.only = value;
       continue;
     }
-    if (a == "--placement" && (std::strcmp(value, "split") == 0 || std::strcmp(value, "same") == 0 ||
-                               std::strcmp(value, "free") == 0)) {
+    if (a == "--placement" &&
+        (std::strcmp(value, "split") == 0 || std::strcmp(value, "same") == 0 ||
+         std::strcmp(value, "free") == 0)) {
       o.placement = value;
       continue;
     }
@@ -120,13 +122,15 @@ void place_threads(Options& o) {
 }
 
 void print_shape(const std::string& transport, const CycleShape& s) {
-  std::printf("%s: %zu command register(s) written, %zu sensor register(s) read per cycle;", transport.c_str(),
-              s.writes.size(), s.reads.size());
+  std::printf("%s: %zu command register(s) written, %zu sensor register(s) read per cycle;",
+              transport.c_str(), s.writes.size(), s.reads.size());
   if (transport == "udp") {
-    std::printf(" a %zu-byte request, a %zu-byte reply\n", s.udp_request_bytes(), s.udp_reply_bytes());
+    std::printf(" a %zu-byte request, a %zu-byte reply\n", s.udp_request_bytes(),
+                s.udp_reply_bytes());
     return;
   }
-  for (const auto& [out, back] : s.serial_rounds()) std::printf(" %zu bytes out, %zu back;", out, back);
+  for (const auto& [out, back] : s.serial_rounds())
+    std::printf(" %zu bytes out, %zu back;", out, back);
   std::printf("\n");
 }
 
@@ -144,12 +148,20 @@ std::vector<Case> make_cases(const Options& o) {
   cases.push_back({"udp", "lockstep", [=] { return lockstep_run(udp, plan); }, {}});
   cases.push_back({"udp", "raw", [=] { return raw_udp_pingpong(udp_shape, plan); }, {}});
   cases.push_back({"pty", "lockstep", [=] { return lockstep_run(pty, plan); }, {}});
-  cases.push_back({"pty", "raw", [=] { return raw_pty_pingpong(pty_shape, plan, ByteCalls::per_message); }, {}});
-  cases.push_back({"pty", "raw_per_byte", [=] { return raw_pty_pingpong(pty_shape, plan, ByteCalls::per_byte); }, {}});
+  cases.push_back({"pty",
+                   "raw",
+                   [=] { return raw_pty_pingpong(pty_shape, plan, ByteCalls::per_message); },
+                   {}});
+  cases.push_back({"pty",
+                   "raw_per_byte",
+                   [=] { return raw_pty_pingpong(pty_shape, plan, ByteCalls::per_byte); },
+                   {}});
   std::erase_if(cases, [&](const Case& c) {
     return !o.only.empty() && o.only != c.transport && o.only != c.transport + "/" + c.side;
   });
-  if (cases.empty()) throw cadmus::Error(cadmus::ErrorCode::invalid_argument, "--only " + o.only + " matches no case");
+  if (cases.empty())
+    throw cadmus::Error(cadmus::ErrorCode::invalid_argument,
+                        "--only " + o.only + " matches no case");
   return cases;
 }
 
@@ -161,7 +173,8 @@ void run_all(std::vector<Case>& cases, int repetitions) {
     for (auto& c : cases) order.push_back(&c);
     if (r % 2 == 1) {
       for (auto first = order.begin(); first != order.end();) {
-        auto last = std::find_if(first, order.end(), [&](Case* c) { return c->transport != (*first)->transport; });
+        auto last = std::find_if(first, order.end(),
+                                 [&](Case* c) { return c->transport != (*first)->transport; });
         std::reverse(first, last);
         first = last;
       }
@@ -169,14 +182,16 @@ void run_all(std::vector<Case>& cases, int repetitions) {
     for (Case* c : order) {
       c->results.push_back(c->run());
       const Measurement& m = c->results.back();
-      std::printf("rep %2d  %-4s %-13s %9.0f steps/s%s%s\n", r + 1, c->transport.c_str(), c->side.c_str(),
-                  m.steps_per_s(), m.problem.empty() ? "" : "  PROBLEM: ", m.problem.c_str());
+      std::printf("rep %2d  %-4s %-13s %9.0f steps/s%s%s\n", r + 1, c->transport.c_str(),
+                  c->side.c_str(), m.steps_per_s(),
+                  m.problem.empty() ? "" : "  PROBLEM: ", m.problem.c_str());
       std::fflush(stdout);
     }
   }
 }
 
-const Case* find(const std::vector<Case>& cases, const std::string& transport, const std::string& side) {
+const Case* find(const std::vector<Case>& cases, const std::string& transport,
+                 const std::string& side) {
   for (const auto& c : cases) {
     if (c.transport == transport && c.side == side) return &c;
   }
@@ -187,7 +202,8 @@ const Case* find(const std::vector<Case>& cases, const std::string& transport, c
 double paired_ratio_median(const Case& a, const Case& b) {
   std::vector<double> r;
   for (std::size_t i = 0; i < a.results.size() && i < b.results.size(); ++i) {
-    if (b.results[i].steps_per_s() > 0) r.push_back(a.results[i].steps_per_s() / b.results[i].steps_per_s());
+    if (b.results[i].steps_per_s() > 0)
+      r.push_back(a.results[i].steps_per_s() / b.results[i].steps_per_s());
   }
   return median(r);
 }
@@ -197,9 +213,9 @@ void print_summary(const std::vector<Case>& cases) {
   for (const auto& c : cases) {
     const auto r = rates(c);
     const double med = median(r);
-    std::printf("  %-4s %-13s %9.0f  (%7.0f .. %7.0f)  %7.2f us", c.transport.c_str(), c.side.c_str(), med,
-                *std::min_element(r.begin(), r.end()), *std::max_element(r.begin(), r.end()),
-                med > 0 ? 1e6 / med : 0.0);
+    std::printf("  %-4s %-13s %9.0f  (%7.0f .. %7.0f)  %7.2f us", c.transport.c_str(),
+                c.side.c_str(), med, *std::min_element(r.begin(), r.end()),
+                *std::max_element(r.begin(), r.end()), med > 0 ? 1e6 / med : 0.0);
     if (c.side == "lockstep") {
       std::vector<double> p50;
       for (const auto& m : c.results) p50.push_back(m.compute_p50_us);
@@ -213,11 +229,13 @@ void print_summary(const std::vector<Case>& cases) {
     const Case* raw = find(cases, t, "raw");
     if (!lock || !raw) continue;
     const double ratio = median(rates(*lock)) / median(rates(*raw));
-    std::printf("  %s lockstep / raw   %.3f  (per-repetition median %.3f; target >= %.1f: %s)\n", t, ratio,
-                paired_ratio_median(*lock, *raw), target_ratio, ratio >= target_ratio ? "met" : "NOT met");
+    std::printf("  %s lockstep / raw   %.3f  (per-repetition median %.3f; target >= %.1f: %s)\n", t,
+                ratio, paired_ratio_median(*lock, *raw), target_ratio,
+                ratio >= target_ratio ? "met" : "NOT met");
     if (const Case* bytewise = find(cases, t, "raw_per_byte")) {
       std::printf("  %s lockstep / raw_per_byte   %.3f  (raw_per_byte / raw %.3f)\n", t,
-                  median(rates(*lock)) / median(rates(*bytewise)), median(rates(*bytewise)) / median(rates(*raw)));
+                  median(rates(*lock)) / median(rates(*bytewise)),
+                  median(rates(*bytewise)) / median(rates(*raw)));
     }
   }
 }
@@ -225,18 +243,23 @@ void print_summary(const std::vector<Case>& cases) {
 void write_json(const std::string& path, const Options& o, const std::vector<Case>& cases) {
   FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw cadmus::Error(cadmus::ErrorCode::invalid_argument, "cannot write '" + path + "'");
-  std::fprintf(f, "{\"steps\": %d, \"warmup\": %d, \"repetitions\": %d, \"placement\": \"%s\", \"cases\": [",
-               o.plan.steps, o.plan.warmup, o.repetitions, o.placement.c_str());
+  std::fprintf(
+      f, "{\"steps\": %d, \"warmup\": %d, \"repetitions\": %d, \"placement\": \"%s\", \"cases\": [",
+      o.plan.steps, o.plan.warmup, o.repetitions, o.placement.c_str());
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
-    std::fprintf(f, "%s\n {\"transport\": \"%s\", \"side\": \"%s\", \"median_steps_per_s\": %.1f, \"runs\": [",
-                 i ? "," : "", c.transport.c_str(), c.side.c_str(), median(rates(c)));
+    std::fprintf(
+        f,
+        "%s\n {\"transport\": \"%s\", \"side\": \"%s\", \"median_steps_per_s\": %.1f, \"runs\": [",
+        i ? "," : "", c.transport.c_str(), c.side.c_str(), median(rates(c)));
     for (std::size_t k = 0; k < c.results.size(); ++k) {
       const Measurement& m = c.results[k];
-      std::fprintf(f, "%s{\"steps\": %lld, \"seconds\": %.6f, \"steps_per_s\": %.1f, \"compute_p50_us\": %.2f, "
-                   "\"compute_p99_us\": %.2f, \"ok\": %s}",
-                   k ? ", " : "", static_cast<long long>(m.steps), m.seconds, m.steps_per_s(), m.compute_p50_us,
-                   m.compute_p99_us, m.problem.empty() ? "true" : "false");
+      std::fprintf(
+          f,
+          "%s{\"steps\": %lld, \"seconds\": %.6f, \"steps_per_s\": %.1f, \"compute_p50_us\": %.2f, "
+          "\"compute_p99_us\": %.2f, \"ok\": %s}",
+          k ? ", " : "", static_cast<long long>(m.steps), m.seconds, m.steps_per_s(),
+          m.compute_p50_us, m.compute_p99_us, m.problem.empty() ? "true" : "false");
     }
     std::fprintf(f, "]}");
   }
@@ -255,14 +278,15 @@ int main(int argc, char** argv) {
   try {
     place_threads(o);
     auto cases = make_cases(o);
-    std::printf("%d repetitions of %d warm-up and %d timed cycles each, interleaved\n\n", o.repetitions,
-                o.plan.warmup, o.plan.steps);
+    std::printf("%d repetitions of %d warm-up and %d timed cycles each, interleaved\n\n",
+                o.repetitions, o.plan.warmup, o.plan.steps);
     run_all(cases, o.repetitions);
     print_summary(cases);
     if (!o.json.empty()) write_json(o.json, o, cases);
     for (const auto& c : cases) {
       for (const auto& m : c.results) {
-        if (!m.problem.empty()) return 1;  // a run that did not do what it says was not a measurement
+        if (!m.problem.empty())
+          return 1;  // a run that did not do what it says was not a measurement
       }
     }
   } catch (const std::exception& e) {

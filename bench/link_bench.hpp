@@ -20,7 +20,9 @@ struct CycleShape {
   std::vector<int> reads;
 
   // docs/protocols.md "UDP framing": a request of 10 + 3 W + R bytes, a reply of 15 + 3 R.
-  [[nodiscard]] std::size_t udp_request_bytes() const { return 10 + 3 * writes.size() + reads.size(); }
+  [[nodiscard]] std::size_t udp_request_bytes() const {
+    return 10 + 3 * writes.size() + reads.size();
+  }
   [[nodiscard]] std::size_t udp_reply_bytes() const { return 15 + 3 * reads.size(); }
 
   // Protoc16: every write ('A' + id, high, low) goes out with the first read command
@@ -28,7 +30,8 @@ struct CycleShape {
   // R round trips, {bytes out, bytes back} each: {3 W + 1, 2}, then {1, 2} R - 1 times.
   [[nodiscard]] std::vector<std::pair<std::size_t, std::size_t>> serial_rounds() const {
     std::vector<std::pair<std::size_t, std::size_t>> rounds;
-    for (std::size_t i = 0; i < reads.size(); ++i) rounds.emplace_back(i == 0 ? 3 * writes.size() + 1 : 1, 2);
+    for (std::size_t i = 0; i < reads.size(); ++i)
+      rounds.emplace_back(i == 0 ? 3 * writes.size() + 1 : 1, 2);
     return rounds;
   }
 };
@@ -52,11 +55,11 @@ inline bool pin_to_cpu(int cpu) {
 }
 
 struct Measurement {
-  std::int64_t steps = 0;         // timed cycles completed
-  double seconds = 0.0;           // their wall time, on the controller's side
-  std::string problem;            // empty when every cycle completed as expected
-  double compute_p50_us = -1.0;   // lockstep: the executive's own work per step (p50)
-  double compute_p99_us = -1.0;   // and its p99; -1 for the raw peers
+  std::int64_t steps = 0;        // timed cycles completed
+  double seconds = 0.0;          // their wall time, on the controller's side
+  std::string problem;           // empty when every cycle completed as expected
+  double compute_p50_us = -1.0;  // lockstep: the executive's own work per step (p50)
+  double compute_p99_us = -1.0;  // and its p99; -1 for the raw peers
 
   [[nodiscard]] double steps_per_s() const { return seconds > 0.0 ? steps / seconds : 0.0; }
 };

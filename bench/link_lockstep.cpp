@@ -35,11 +35,13 @@ namespace fs = std::filesystem;
 using scenario::ScenarioSpec;
 using scenario::Transport;
 
-constexpr std::uint32_t udp_attempt_ms = 500;   // the reference controller's defaults
+constexpr std::uint32_t udp_attempt_ms = 500;  // the reference controller's defaults
 constexpr std::uint8_t udp_resends = 3;
 constexpr std::uint32_t serial_reply_ms = 2000;
 
-[[noreturn]] void fail(const std::string& message) { throw Error(ErrorCode::invalid_argument, message); }
+[[noreturn]] void fail(const std::string& message) {
+  throw Error(ErrorCode::invalid_argument, message);
+}
 
 // ---- the scenario ---------------------------------------------------------------------------
 
@@ -47,7 +49,8 @@ ScenarioSpec parse(const fs::path& file) {
   plantdef::Diagnostics d(file.string());
   auto spec = scenario::parse_scenario(file, d);
   if (!spec || !d.empty()) fail(d.format());
-  if (spec->clock.mode != scenario::ClockMode::lockstep) fail(file.string() + ": not a lockstep scenario");
+  if (spec->clock.mode != scenario::ClockMode::lockstep)
+    fail(file.string() + ": not a lockstep scenario");
   if (spec->link.transport == Transport::none) fail(file.string() + ": the scenario has no link");
   return *spec;
 }
@@ -107,8 +110,10 @@ cadmus_ctl load_law(const fs::path& file) {
   cadmus_ctl_file_init(&f);
   char message[256] = "";
   const bool ok =
-      cadmus_ctl_file_parse(&f, source.c_str(), text.data(), text.size(), message, sizeof message) == CADMUS_OK &&
-      cadmus_ctl_file_set(&f, "benchmark", 1, "transport=udp", message, sizeof message) == CADMUS_OK &&
+      cadmus_ctl_file_parse(&f, source.c_str(), text.data(), text.size(), message,
+                            sizeof message) == CADMUS_OK &&
+      cadmus_ctl_file_set(&f, "benchmark", 1, "transport=udp", message, sizeof message) ==
+          CADMUS_OK &&
       cadmus_ctl_file_set(&f, "benchmark", 2, "port=9", message, sizeof message) == CADMUS_OK &&
       cadmus_ctl_file_finish(&f, message, sizeof message) == CADMUS_OK;
   cadmus_ctl ctl;
@@ -132,14 +137,16 @@ std::string list(const std::vector<int>& ids) {
 CycleShape shape_of(const ScenarioSpec& s, const cadmus_ctl& ctl) {
   CycleShape shape;
   for (const auto& r : s.link.registers) {
-    add_registers(r.spec, r.spec.direction == link::Direction::command ? shape.writes : shape.reads);
+    add_registers(r.spec,
+                  r.spec.direction == link::Direction::command ? shape.writes : shape.reads);
   }
   std::sort(shape.writes.begin(), shape.writes.end());
   std::sort(shape.reads.begin(), shape.reads.end());
   std::vector<int> law(ctl.writes, ctl.writes + ctl.n_writes);
   std::sort(law.begin(), law.end());
   if (law != shape.writes) {
-    fail(s.file + ": its command registers are " + list(shape.writes) + ", but the control law writes " + list(law));
+    fail(s.file + ": its command registers are " + list(shape.writes) +
+         ", but the control law writes " + list(law));
   }
   if (shape.reads.empty()) fail(s.file + ": no sensor register to read");
   shape.writes.assign(ctl.writes, ctl.writes + ctl.n_writes);
@@ -149,7 +156,7 @@ CycleShape shape_of(const ScenarioSpec& s, const cadmus_ctl& ctl) {
 // ---- the link --------------------------------------------------------------------------------
 
 struct OpenedLink {
-  std::optional<PtyPair> pty;        // declared first: outlives the link that borrows its master
+  std::optional<PtyPair> pty;  // declared first: outlives the link that borrows its master
   std::unique_ptr<link::Link> link;
 };
 
@@ -174,10 +181,13 @@ OpenedLink open_link(const ScenarioSpec& s, link::RegisterMap& registers) {
 
 // ---- the controller threads -----------------------------------------------------------------
 
-void note(Measurement& m, const std::string& problem) { m.problem += (m.problem.empty() ? "" : "; ") + problem; }
+void note(Measurement& m, const std::string& problem) {
+  m.problem += (m.problem.empty() ? "" : "; ") + problem;
+}
 
 // One datagram per cycle: u_k's writes and the sensor reads, answered after step k -> k + 1.
-void udp_controller(int port, cadmus_ctl ctl, const CycleShape& shape, RunPlan plan, Measurement& m) {
+void udp_controller(int port, cadmus_ctl ctl, const CycleShape& shape, RunPlan plan,
+                    Measurement& m) {
   cadmus_linux_udp sock;
   if (cadmus_linux_udp_open(&sock, "127.0.0.1", static_cast<std::uint16_t>(port)) != 0) {
     return note(m, "controller: cannot open UDP to port " + std::to_string(port));
@@ -188,18 +198,21 @@ void udp_controller(int port, cadmus_ctl ctl, const CycleShape& shape, RunPlan p
   cadmus_udp_reply reply{};
   std::uint16_t regs[CADMUS_REGISTER_COUNT] = {};
   req.n_reads = static_cast<std::uint8_t>(shape.reads.size());
-  for (std::size_t i = 0; i < shape.reads.size(); ++i) req.reads[i] = static_cast<std::uint8_t>(shape.reads[i]);
+  for (std::size_t i = 0; i < shape.reads.size(); ++i)
+    req.reads[i] = static_cast<std::uint8_t>(shape.reads[i]);
   std::uint32_t mismatches = 0, expected_step = 0;
   auto exchange = [&] {
     const int rc = cadmus_udp_exchange(&client, &req, &reply);
-    if (rc != CADMUS_OK) note(m, std::string("controller: exchange failed: ") + cadmus_status_text(rc));
+    if (rc != CADMUS_OK)
+      note(m, std::string("controller: exchange failed: ") + cadmus_status_text(rc));
     if (rc == CADMUS_OK) cadmus_ctl_udp_sensors(&reply, regs);
     return rc == CADMUS_OK;
   };
   auto cycle = [&] {
     cadmus_ctl_cycle(&ctl, regs, regs);
     req.n_writes = ctl.n_writes;
-    for (std::uint8_t i = 0; i < ctl.n_writes; ++i) req.writes[i] = {ctl.writes[i], regs[ctl.writes[i]]};
+    for (std::uint8_t i = 0; i < ctl.n_writes; ++i)
+      req.writes[i] = {ctl.writes[i], regs[ctl.writes[i]]};
     if (!exchange()) return false;
     if (reply.step_index != ++expected_step) ++mismatches;
     return true;
@@ -208,7 +221,8 @@ void udp_controller(int port, cadmus_ctl ctl, const CycleShape& shape, RunPlan p
     expected_step = reply.step_index;
     run_timed(plan, cycle, m);
   }
-  if (mismatches > 0) note(m, std::to_string(mismatches) + " replies with an unexpected step index");
+  if (mismatches > 0)
+    note(m, std::to_string(mismatches) + " replies with an unexpected step index");
   if (client.resends > 0) note(m, std::to_string(client.resends) + " requests resent");
   cadmus_linux_udp_close(&sock);
 }
@@ -228,7 +242,8 @@ void serial_controller(const std::string& device, const scenario::LinkSpec& line
     for (int r : shape.reads) {
       const int rc = cadmus_p16_read(&p16, static_cast<std::uint8_t>(r), &regs[r]);
       if (rc != CADMUS_OK) {
-        note(m, "controller: read of register " + std::to_string(r) + ": " + cadmus_status_text(rc));
+        note(m,
+             "controller: read of register " + std::to_string(r) + ": " + cadmus_status_text(rc));
         return false;
       }
     }
@@ -237,7 +252,8 @@ void serial_controller(const std::string& device, const scenario::LinkSpec& line
   auto cycle = [&] {
     cadmus_ctl_cycle(&ctl, regs, regs);
     const int rc = cadmus_ctl_serial_write(&ctl, &p16, regs);
-    if (rc != CADMUS_OK) note(m, std::string("controller: write failed: ") + cadmus_status_text(rc));
+    if (rc != CADMUS_OK)
+      note(m, std::string("controller: write failed: ") + cadmus_status_text(rc));
     return rc == CADMUS_OK && read_sensors();
   };
   if (read_sensors()) run_timed(plan, cycle, m);  // y_0 first, no step
@@ -248,15 +264,16 @@ void serial_controller(const std::string& device, const scenario::LinkSpec& line
 
 void check(const run::RunResult& result, const link::Link& link, RunPlan plan, Measurement& m) {
   if (result.status != run::RunStatus::interrupted) {
-    note(m, std::string("executive ended ") + std::string(run::to_string(result.status)) + ": " + result.reason);
+    note(m, std::string("executive ended ") + std::string(run::to_string(result.status)) + ": " +
+                result.reason);
   }
   if (result.steps != plan.warmup + m.steps) {
     note(m, "executive took " + std::to_string(result.steps) + " steps for " +
                 std::to_string(plan.warmup + m.steps) + " controller cycles");
   }
   const auto c = link.counters();
-  const auto anomalies = c.garbage_bytes + c.truncated_writes + c.malformed_datagrams + c.retries_answered +
-                         c.output_stalls + c.send_failures + c.receive_errors;
+  const auto anomalies = c.garbage_bytes + c.truncated_writes + c.malformed_datagrams +
+                         c.retries_answered + c.output_stalls + c.send_failures + c.receive_errors;
   if (anomalies > 0) note(m, "link counted " + std::to_string(anomalies) + " anomalies");
   m.compute_p50_us = static_cast<double>(result.compute.quantile_ns(0.5)) / 1e3;
   m.compute_p99_us = static_cast<double>(result.compute.quantile_ns(0.99)) / 1e3;
@@ -288,8 +305,8 @@ Measurement lockstep_run(const LockstepSetup& setup, RunPlan plan) {
   run::ExecutiveOptions options;
   options.clock = loaded->spec.clock;
   options.interrupt = &stop;
-  run::Executive executive(loaded->plant, loaded->resolved, opened.link.get(), &loaded->registers, {},
-                           options);
+  run::Executive executive(loaded->plant, loaded->resolved, opened.link.get(), &loaded->registers,
+                           {}, options);
   Measurement m;
   const int port = opened.link->port();
   const std::string device = opened.pty ? opened.pty->slave_path : std::string();

@@ -38,9 +38,10 @@ sockaddr_in loopback(std::uint16_t port) {
 UniqueFd udp_socket() {
   UniqueFd fd(socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
   const timeval receive_timeout{wait_ms / 1000, 0};
-  if (!fd.valid() ||
-      setsockopt(fd.get(), SOL_SOCKET, SO_RCVTIMEO, &receive_timeout, sizeof receive_timeout) != 0) {
-    throw Error(ErrorCode::invalid_argument, "raw UDP peer: cannot create a socket: " + errno_text());
+  if (!fd.valid() || setsockopt(fd.get(), SOL_SOCKET, SO_RCVTIMEO, &receive_timeout,
+                                sizeof receive_timeout) != 0) {
+    throw Error(ErrorCode::invalid_argument,
+                "raw UDP peer: cannot create a socket: " + errno_text());
   }
   return fd;
 }
@@ -51,7 +52,8 @@ std::uint16_t bind_ephemeral(int fd) {
   socklen_t length = sizeof a;
   if (bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
       getsockname(fd, reinterpret_cast<sockaddr*>(&a), &length) != 0) {
-    throw Error(ErrorCode::invalid_argument, "raw UDP peer: cannot bind 127.0.0.1:0: " + errno_text());
+    throw Error(ErrorCode::invalid_argument,
+                "raw UDP peer: cannot bind 127.0.0.1:0: " + errno_text());
   }
   return ntohs(a.sin_port);
 }
@@ -93,7 +95,8 @@ void udp_requester(int fd, const CycleShape& shape, RunPlan plan, Measurement& m
       n = recv(fd, in.data(), in.size(), 0);
     } while (n < 0 && errno == EINTR);
     if (static_cast<std::size_t>(n) != shape.udp_reply_bytes()) {
-      m.problem = n < 0 ? "requester: no reply within 2 s" : "requester: a reply of " + std::to_string(n) + " bytes";
+      m.problem = n < 0 ? "requester: no reply within 2 s"
+                        : "requester: a reply of " + std::to_string(n) + " bytes";
       return false;
     }
     return true;
@@ -105,11 +108,13 @@ void udp_requester(int fd, const CycleShape& shape, RunPlan plan, Measurement& m
 
 void make_raw(int fd, const std::string& what) {
   termios t{};
-  if (tcgetattr(fd, &t) != 0) throw Error(ErrorCode::invalid_argument, "raw pty peer: " + what + ": " + errno_text());
+  if (tcgetattr(fd, &t) != 0)
+    throw Error(ErrorCode::invalid_argument, "raw pty peer: " + what + ": " + errno_text());
   cfmakeraw(&t);
   t.c_cc[VMIN] = 1;
   t.c_cc[VTIME] = 0;
-  if (tcsetattr(fd, TCSANOW, &t) != 0) throw Error(ErrorCode::invalid_argument, "raw pty peer: " + what + ": " + errno_text());
+  if (tcsetattr(fd, TCSANOW, &t) != 0)
+    throw Error(ErrorCode::invalid_argument, "raw pty peer: " + what + ": " + errno_text());
 }
 
 // Reads exactly n bytes: poll() for each chunk (at most 2 s), then read() what is wanted.
@@ -146,7 +151,8 @@ std::string pty_responder(int fd, const CycleShape& shape, std::int64_t total) {
   const std::array<std::uint8_t, 2> out{0x12, 0x34};
   for (std::int64_t i = 0; i < total; ++i) {
     for (const auto& [bytes_in, bytes_out] : rounds) {
-      if (!read_exact(fd, in.data(), bytes_in)) return "responder: input stopped after " + std::to_string(i) + " cycles";
+      if (!read_exact(fd, in.data(), bytes_in))
+        return "responder: input stopped after " + std::to_string(i) + " cycles";
       if (!write_all(fd, out.data(), bytes_out)) return "responder: write failed: " + errno_text();
     }
   }
@@ -199,7 +205,8 @@ Measurement raw_udp_pingpong(const CycleShape& shape, RunPlan plan) {
   UniqueFd requester = udp_socket();
   const sockaddr_in to = loopback(port);
   if (connect(requester.get(), reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0) {
-    throw Error(ErrorCode::invalid_argument, "raw UDP peer: cannot connect to port " + std::to_string(port));
+    throw Error(ErrorCode::invalid_argument,
+                "raw UDP peer: cannot connect to port " + std::to_string(port));
   }
   Measurement m;
   std::thread controller([&] {
@@ -216,7 +223,8 @@ Measurement raw_pty_pingpong(const CycleShape& shape, RunPlan plan, ByteCalls ca
   PtyPair pty = open_pty_pair();
   make_raw(pty.master.get(), "master");
   UniqueFd slave(open(pty.slave_path.c_str(), O_RDWR | O_NOCTTY | O_CLOEXEC));
-  if (!slave.valid()) throw Error(ErrorCode::invalid_argument, "raw pty peer: cannot open " + pty.slave_path);
+  if (!slave.valid())
+    throw Error(ErrorCode::invalid_argument, "raw pty peer: cannot open " + pty.slave_path);
   make_raw(slave.get(), pty.slave_path);
   Measurement m;
   std::thread controller([&] {

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Wake-up latency of a real-time run against cyclictest at the same period and priority: the
 # 3-axis CNC plant at 1 kHz and 10 kHz (bench/realtime/*.yaml, SCHED_FIFO 80, no link), each
-# run for DURATION_S, then cyclictest -p 80 for as many periods. Prints one table. A benchmark
+# run for DURATION_S beside cyclictest -p 80 for as many periods. Prints one table. A benchmark
 # is a measurement, not a test: the exit code is 0 whatever it measured, and the whole
-# comparison is bounded in time (4 x DURATION_S + WARMUP_S plus a few seconds: about 4.5
-# minutes at the defaults; each program is killed at 2 x DURATION_S + 30 s).
+# comparison is bounded in time: 4 x DURATION_S + WARMUP_S plus a few seconds (about 4.5
+# minutes at the defaults), and at worst 4 x (DURATION_S + 30 s) + WARMUP_S + 30 s, each
+# program being stopped (SIGINT) 30 s after its due end.
 #
 # Usage: bench/run_realtime.sh [CADMUS_BINARY [OUT_DIR]]
 #   CADMUS_BINARY  default build/apps/cadmus/cadmus
@@ -86,7 +87,7 @@ with_pm_qos() {
 }
 
 load() { cut -d' ' -f1-3 /proc/loadavg; }  # other users of the shared machine show here
-limit=$((duration * 2 + 30))  # skipped periods stretch a run's wall time a little; never more
+limit=$((duration + 30))  # skipped periods stretch a run's wall time by a second or two
 run_cadmus() {  # rate
   echo "  cadmus run cnc_realtime_$1.yaml ($duration s; load average $(load))"
   with_pm_qos timeout -s INT "$limit" "$cadmus" run "$scenarios/cnc_realtime_$1.yaml" --quiet \
@@ -102,8 +103,9 @@ run_cyclictest() {  # rate interval_us
   echo "    exit $?"
 }
 
-# The first minute of periodic wake-ups after a quiet spell came out worst in every trial run,
-# whichever program had it; an untimed warm-up with the same pattern takes that slot.
+# In four trial runs without a warm-up the program measured first had the worse p99.9 at
+# 1 kHz, whichever it was; untimed wake-ups first keep the first measured minute from also
+# being the first of the pattern (with them, one of two trial runs still showed it).
 if ((warmup > 0)); then
   echo "  warm-up: $warmup s of 1 kHz wake-ups, not measured"
   if ((have_cyclictest)); then
