@@ -17,14 +17,8 @@ using nlohmann::json;
 
 namespace {
 
-struct Running {
-  cadmus::run::CommandQueue commands;
-  cadmus::run::LiveStatus status;
-  MonitorServer server;
-  explicit Running(MonitorOptions options = {})
-      : server(std::move(options), monitor_test::layout(), monitor_test::variables(), commands,
-               status) {}
-  [[nodiscard]] int port() const { return server.port(); }
+struct Running : monitor_test::RunningMonitor {
+  using RunningMonitor::RunningMonitor;
 
   // Everything queued, in order.
   std::vector<Command> drain() {

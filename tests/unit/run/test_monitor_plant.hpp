@@ -6,6 +6,9 @@
 #include <vector>
 
 #include "cadmus/plant/plant.hpp"
+#include "cadmus/monitor/monitor_server.hpp"
+#include "cadmus/run/command_queue.hpp"
+#include "cadmus/run/live_status.hpp"
 #include "cadmus/run/record_sink.hpp"
 
 namespace monitor_test {
@@ -48,5 +51,15 @@ inline cadmus::run::RecordLayout layout() {
   l.scenario_events = {"load step at 1 s", "stop the load"};
   return l;
 }
+
+// A monitor on a free loopback port with its own queue and status.
+struct RunningMonitor {
+  cadmus::run::CommandQueue commands;
+  cadmus::run::LiveStatus status;
+  cadmus::monitor::MonitorServer server;
+  explicit RunningMonitor(cadmus::monitor::MonitorOptions options = {})
+      : server(std::move(options), layout(), variables(), commands, status) {}
+  [[nodiscard]] int port() const { return server.port(); }
+};
 
 }  // namespace monitor_test

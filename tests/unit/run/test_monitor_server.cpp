@@ -20,15 +20,7 @@ using nlohmann::json;
 
 namespace {
 
-struct Running {
-  cadmus::run::CommandQueue commands;
-  cadmus::run::LiveStatus status;
-  MonitorServer server;
-  explicit Running(MonitorOptions options = {})
-      : server(std::move(options), monitor_test::layout(), monitor_test::variables(), commands,
-               status) {}
-  [[nodiscard]] int port() const { return server.port(); }
-};
+using Running = monitor_test::RunningMonitor;
 
 json body_json(const monitor_test::Reply& r) { return json::parse(r.body, nullptr, false); }
 
