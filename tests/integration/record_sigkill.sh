@@ -24,3 +24,23 @@ rows=$(($(wc -l < "$work/kill/back.csv") - 1))
 awk -F, 'NR == 1 { cols = NF } NR > 1 { d = $1 - (NR - 2) * 0.001; if (d > 1e-9 || d < -1e-9 || NF != cols) { print "FAIL: row " NR ": " $0; exit 1 } }' \
   "$work/kill/back.csv" || exit 1
 echo "sigkill: $rows rows readable after kill -9 ($out)"
+
+# SIGTERM instead: the run ends cleanly (exit 130) and its log is complete.
+"$cadmus" run "$scenario" --record "$work/kill/term.csv" > "$work/kill/term.txt" 2>&1 &
+pid=$!
+for _ in $(seq 1 200); do
+  [[ -f $work/kill/term.csv.cadlog && $(stat -c %s "$work/kill/term.csv.cadlog") -gt 20000 ]] && break
+  sleep 0.05
+done
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+((status == 130)) || { echo "FAIL: SIGTERM gave exit $status: $(cat "$work/kill/term.txt")"; exit 1; }
+grep -q "run interrupted" "$work/kill/term.txt" || { echo "FAIL: $(cat "$work/kill/term.txt")"; exit 1; }
+out=$("$cadmus" export "$work/kill/term.csv.cadlog" --format csv --out "$work/kill/term_back.csv" 2>&1) ||
+  { echo "FAIL: $out"; exit 1; }
+if grep -q "warning" <<<"$out"; then echo "FAIL: a SIGTERM'd log is not complete: $out"; exit 1; fi
+csv_rows=$(($(wc -l < "$work/kill/term.csv") - 1))
+log_rows=$(($(wc -l < "$work/kill/term_back.csv") - 1))
+((csv_rows == log_rows)) || { echo "FAIL: CSV has $csv_rows rows, the log $log_rows"; exit 1; }
+echo "sigterm: clean end, $log_rows rows in both the CSV and the log"
