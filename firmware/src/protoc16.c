@@ -30,6 +30,10 @@ int cadmus_p16_read(const cadmus_p16* link, uint8_t reg, uint16_t* value) {
 int cadmus_p16_write(const cadmus_p16* link, uint8_t reg, uint16_t value) {
   int rc;
   if (reg >= CADMUS_REGISTER_COUNT) return CADMUS_E_ARG;
+  if (link->hal.write) {
+    const uint8_t command[3] = {(uint8_t)('A' + reg), (uint8_t)(value >> 8), (uint8_t)(value & 0xFFu)};
+    return (*link->hal.write)(link->hal.ctx, command, sizeof command) < 0 ? CADMUS_E_IO : CADMUS_OK;
+  }
   rc = send_byte(link, (uint8_t)('A' + reg));
   if (rc == CADMUS_OK) rc = send_byte(link, (uint8_t)(value >> 8));
   if (rc == CADMUS_OK) rc = send_byte(link, (uint8_t)(value & 0xFFu));

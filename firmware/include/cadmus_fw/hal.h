@@ -20,6 +20,10 @@ typedef struct cadmus_serial_hal {
   /* Waits at most timeout_ms for one byte. Returns 0 with *byte set, CADMUS_E_TIMEOUT
    * when none arrived, or another negative value on error. */
   int (*getc)(void* ctx, uint8_t* byte, uint32_t timeout_ms);
+  /* Optional (NULL: the library sends byte by byte through putc). Sends n bytes, a
+   * whole command, at once; returns 0, or a negative value on error. The bytes on the
+   * line are the same; a UART with a FIFO or DMA, or an OS, saves per-byte costs. */
+  int (*write)(void* ctx, const uint8_t* buf, size_t n);
 } cadmus_serial_hal;
 
 /* A UDP socket already addressed to the simulator (host and port are the HAL's). */

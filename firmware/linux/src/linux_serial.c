@@ -94,6 +94,19 @@ static int serial_putc(void* ctx, uint8_t byte) {
   }
 }
 
+/* A whole command in one write(): one system call instead of one per byte. */
+static int serial_write(void* ctx, const uint8_t* buf, size_t n) {
+  const cadmus_linux_serial* port = (const cadmus_linux_serial*)ctx;
+  while (n > 0) {
+    ssize_t done = write(port->fd, buf, n);
+    if (done < 0 && errno == EINTR) continue;
+    if (done <= 0) return CADMUS_E_IO;
+    buf += done;
+    n -= (size_t)done;
+  }
+  return 0;
+}
+
 static int serial_getc(void* ctx, uint8_t* byte, uint32_t timeout_ms) {
   const cadmus_linux_serial* port = (const cadmus_linux_serial*)ctx;
   struct pollfd p;
@@ -117,5 +130,6 @@ cadmus_serial_hal cadmus_linux_serial_hal(cadmus_linux_serial* port) {
   hal.ctx = port;
   hal.putc = serial_putc;
   hal.getc = serial_getc;
+  hal.write = serial_write;
   return hal;
 }

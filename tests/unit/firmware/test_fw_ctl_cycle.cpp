@@ -260,7 +260,7 @@ TEST_F(CtlCycle, SerialLoopWritesThenReadsEachCycle) {
   init(two_counters());
   SerialSim sim;
   sim.protocol.regs[0] = 10;
-  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc}, 10};
+  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc, nullptr}, 10};
   Observed seen;
   cadmus_ctl_run_result result{};
   cadmus_ctl_run_serial(&ctl, &link, 3, Observed::record, &seen, &result);
@@ -293,7 +293,7 @@ TEST_F(CtlCycle, SerialLoopEndsWhenTheSimulatorFallsSilent) {
   init(two_counters());
   SerialSim sim;
   sim.silent_after = 5;
-  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc}, 10};
+  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc, nullptr}, 10};
   cadmus_ctl_run_result result{};
   cadmus_ctl_run_serial(&ctl, &link, 0, nullptr, nullptr, &result);
   EXPECT_EQ(result.stop, CADMUS_STOP_NO_ANSWER);
@@ -307,7 +307,7 @@ TEST_F(CtlCycle, SerialLoopWithoutAnyAnswerNeverStarts) {
   init(two_counters());
   SerialSim sim;
   sim.protocol.silent = true;
-  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc}, 10};
+  const cadmus_p16 link{{&sim, SerialSim::putc, SerialSim::getc, nullptr}, 10};
   cadmus_ctl_run_result result{};
   cadmus_ctl_run_serial(&ctl, &link, 0, nullptr, nullptr, &result);
   EXPECT_EQ(result.started, 0);

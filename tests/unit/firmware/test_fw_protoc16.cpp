@@ -35,8 +35,43 @@ int memory_getc(void* ctx, uint8_t* byte, uint32_t timeout_ms) {
 class Protoc16Memory : public ::testing::Test {
  protected:
   MemoryLine line;
-  cadmus_p16 link{{&line, memory_putc, memory_getc}, 75};
+  cadmus_p16 link{{&line, memory_putc, memory_getc, nullptr}, 75};
 };
+
+// A HAL with the optional whole-command write: it records each call's bytes.
+struct BlockLine {
+  std::vector<std::vector<uint8_t>> writes;
+  std::vector<uint8_t> single_bytes;
+  int error = 0;
+};
+
+int block_putc(void* ctx, uint8_t byte) {
+  static_cast<BlockLine*>(ctx)->single_bytes.push_back(byte);
+  return 0;
+}
+
+int block_getc(void*, uint8_t*, uint32_t) { return CADMUS_E_TIMEOUT; }
+
+int block_write(void* ctx, const uint8_t* buf, size_t n) {
+  auto* line = static_cast<BlockLine*>(ctx);
+  if (line->error != 0) return line->error;
+  line->writes.emplace_back(buf, buf + n);
+  return 0;
+}
+
+TEST(Protoc16Block, AWriteGoesOutAsOneCallWithTheSameBytes) {
+  BlockLine line;
+  const cadmus_p16 link{{&line, block_putc, block_getc, block_write}, 75};
+  ASSERT_EQ(cadmus_p16_write(&link, 0, 0x0230), CADMUS_OK);
+  ASSERT_EQ(line.writes.size(), 1u);
+  EXPECT_EQ(line.writes[0], (std::vector<uint8_t>{0x41, 0x02, 0x30}));
+  EXPECT_TRUE(line.single_bytes.empty());
+  uint16_t value = 0;
+  EXPECT_EQ(cadmus_p16_read(&link, 1, &value), CADMUS_E_TIMEOUT);
+  EXPECT_EQ(line.single_bytes, (std::vector<uint8_t>{0x62})) << "a read's one byte uses putc";
+  line.error = -5;
+  EXPECT_EQ(cadmus_p16_write(&link, 2, 1), CADMUS_E_IO);
+}
 
 using Bytes = std::vector<uint8_t>;
 
