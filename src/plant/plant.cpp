@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 #include "cadmus/error.hpp"
 
@@ -49,18 +50,41 @@ double Handle::get() const noexcept {
   return 0.0;
 }
 
+namespace {
+
+// double -> integer without undefined behaviour: rounded toward zero as a
+// cast does, saturated at the type's ends, NaN as 0.
+template <class T>
+T saturate(double v) noexcept {
+  if (std::isnan(v)) return T(0);
+  constexpr double lo = static_cast<double>(std::numeric_limits<T>::min());
+  // 2^digits, the first value past max(): exact in double for every type
+  // (max() of a 64-bit type rounds to it, and adding 1 leaves it there).
+  constexpr double hi = static_cast<double>(std::numeric_limits<T>::max()) + 1.0;
+  if (v <= lo) return std::numeric_limits<T>::min();
+  if (v >= hi) return std::numeric_limits<T>::max();
+  return static_cast<T>(v);
+}
+
+template <class T>
+void store(void* address, T value) noexcept {
+  *static_cast<T*>(address) = value;
+}
+
+}  // namespace
+
 void Handle::set(double v) noexcept {
   switch (type_) {
-    case Type::f32: *static_cast<float*>(address_) = static_cast<float>(v); return;
-    case Type::f64: *static_cast<double*>(address_) = v; return;
-    case Type::i8: *static_cast<std::int8_t*>(address_) = static_cast<std::int8_t>(v); return;
-    case Type::i16: *static_cast<std::int16_t*>(address_) = static_cast<std::int16_t>(v); return;
-    case Type::i32: *static_cast<std::int32_t*>(address_) = static_cast<std::int32_t>(v); return;
-    case Type::i64: *static_cast<std::int64_t*>(address_) = static_cast<std::int64_t>(v); return;
-    case Type::u8: *static_cast<std::uint8_t*>(address_) = static_cast<std::uint8_t>(v); return;
-    case Type::u16: *static_cast<std::uint16_t*>(address_) = static_cast<std::uint16_t>(v); return;
-    case Type::u32: *static_cast<std::uint32_t*>(address_) = static_cast<std::uint32_t>(v); return;
-    case Type::u64: *static_cast<std::uint64_t*>(address_) = static_cast<std::uint64_t>(v); return;
+    case Type::f32: store(address_, static_cast<float>(v)); return;
+    case Type::f64: store(address_, v); return;
+    case Type::i8: store(address_, saturate<std::int8_t>(v)); return;
+    case Type::i16: store(address_, saturate<std::int16_t>(v)); return;
+    case Type::i32: store(address_, saturate<std::int32_t>(v)); return;
+    case Type::i64: store(address_, saturate<std::int64_t>(v)); return;
+    case Type::u8: store(address_, saturate<std::uint8_t>(v)); return;
+    case Type::u16: store(address_, saturate<std::uint16_t>(v)); return;
+    case Type::u32: store(address_, saturate<std::uint32_t>(v)); return;
+    case Type::u64: store(address_, saturate<std::uint64_t>(v)); return;
   }
 }
 

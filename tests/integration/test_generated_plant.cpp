@@ -95,6 +95,15 @@ TEST(GeneratedPlant, HandlesReadAndWriteEveryTypeAndElement) {
   tap.set(200.0);
   EXPECT_EQ(tap.get(), 200.0);
   EXPECT_EQ(p.handle("taps", 1).get(), 2.0) << "the neighbour element must be untouched";
+  tap.set(300.0);
+  EXPECT_EQ(tap.get(), 255.0) << "an integer saturates at its type's end";
+  tap.set(-4.0);
+  EXPECT_EQ(tap.get(), 0.0);
+  tap.set(std::nan(""));
+  EXPECT_EQ(tap.get(), 0.0);
+  auto samples = p.handle("samples");  // uint32
+  samples.set(1e12);
+  EXPECT_EQ(samples.get(), 4294967295.0);
   EXPECT_DOUBLE_EQ(p.handle("x").get(), 0.1);                // state initial value
   // Outputs are computed at creation, before any step.
   EXPECT_DOUBLE_EQ(p.handle("energy").get(), 0.5 * 40.0 * 0.1 * 0.1);

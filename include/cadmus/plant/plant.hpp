@@ -36,7 +36,9 @@ class Handle {
  public:
   Handle() = default;
   [[nodiscard]] double get() const noexcept;
-  void set(double value) noexcept;  // converted to the variable's type
+  // Converted to the variable's type; an integer type saturates at its ends
+  // (NaN gives 0), so no value is undefined behaviour.
+  void set(double value) noexcept;
   [[nodiscard]] bool valid() const noexcept { return address_ != nullptr; }
   // True when both handles read and write the same element.
   [[nodiscard]] bool same_storage(const Handle& other) const noexcept {
