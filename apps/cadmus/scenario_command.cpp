@@ -274,7 +274,8 @@ int run_scenario_command(const ScenarioRunOptions& options) {
         spec->folder.empty() ? std::string(".") : spec->folder);
   }
   install_signal_handlers();
-  const auto warnings = run::prepare_realtime(spec->clock);
+  const auto realtime = run::prepare_realtime(spec->clock);  // held until the run ends
+  const auto& warnings = realtime.warnings;
   for (const auto& w : warnings) fmt::print(stderr, "cadmus: warning: {}\n", w);
   fmt::print("running {} ({} clock, seed {}){}\n", options.file,
              spec->clock.mode == scenario::ClockMode::lockstep   ? "lockstep"

@@ -4,15 +4,40 @@
 #include <sched.h>
 #include <sys/mman.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 namespace cadmus::run {
 
-std::vector<std::string> prepare_realtime(const scenario::ClockSpec& clock) {
-  std::vector<std::string> warnings;
+IdleLatencyHold::~IdleLatencyHold() {
+  if (fd_ >= 0) close(fd_);
+}
+
+RealtimePreparation prepare_realtime(const scenario::ClockSpec& clock) {
+  RealtimePreparation out;
+  auto& warnings = out.warnings;
   const bool timed = clock.mode == scenario::ClockMode::realtime || clock.mode == scenario::ClockMode::scaled;
-  if (!timed) return warnings;
+  if (!timed) return out;
+  int idle_error = 0;
+  if (const int fd = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC); fd >= 0) {
+    const std::int32_t zero = 0;
+    if (write(fd, &zero, sizeof zero) == static_cast<ssize_t>(sizeof zero)) {
+      out.idle_hold = IdleLatencyHold(fd);
+    } else {
+      idle_error = errno;
+      close(fd);
+    }
+  } else {
+    idle_error = errno;
+  }
+  if (!out.idle_hold.held()) {
+    warnings.push_back(std::string("cannot hold the CPUs out of deep idle (/dev/cpu_dma_latency: ") +
+                       std::strerror(idle_error) + "): wake-ups may take longer");
+  }
   if (clock.priority > 0) {
     sched_param p{};
     p.sched_priority = clock.priority;
@@ -36,7 +61,7 @@ std::vector<std::string> prepare_realtime(const scenario::ClockSpec& clock) {
                          std::strerror(rc) + ")");
     }
   }
-  return warnings;
+  return out;
 }
 
 }  // namespace cadmus::run
