@@ -22,8 +22,9 @@ add_test(NAME spindle_run_ccde
 add_test(NAME spindle_validation
   COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/spindle_compare.py
           ${SPINDLE_OUT}/reference.csv ${SPINDLE_OUT}/ode.csv ${SPINDLE_OUT}/ccde.csv)
+# 20,000 DOP853 solves in Python: the slowest reference, labelled so.
 set_tests_properties(spindle_reference_scipy PROPERTIES FIXTURES_SETUP spindle_runs
-  LABELS integration)
+  LABELS "integration;slow")
 set_tests_properties(spindle_run_ode spindle_run_ccde PROPERTIES FIXTURES_SETUP spindle_runs
   ENVIRONMENT ${PLANT_ENV} LABELS integration)
 set_tests_properties(spindle_validation PROPERTIES FIXTURES_REQUIRED spindle_runs
@@ -37,4 +38,4 @@ set_tests_properties(scenario_bad_files PROPERTIES LABELS integration)
 add_test(NAME record_sigkill_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_sigkill.sh $<TARGET_FILE:cadmus>
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_realtime_long.yaml ${CMAKE_CURRENT_BINARY_DIR})
-set_tests_properties(record_sigkill_run PROPERTIES LABELS integration TIMEOUT 60)
+set_tests_properties(record_sigkill_run PROPERTIES LABELS "integration;slow" TIMEOUT 60)
