@@ -12,6 +12,7 @@ add_library(cadmus_core SHARED
   solve/discretise.cpp
   solve/difference_equation.cpp
   ${model_sources}
+  common/find_program.cpp
   plant/plant.cpp
   plantdef/diagnostics.cpp
   plantdef/names.cpp

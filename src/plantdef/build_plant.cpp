@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cadmus/error.hpp"
+#include "common/find_program.hpp"
 #include "generate_plant.hpp"
 
 extern char** environ;
@@ -50,15 +51,7 @@ std::string read_file(const fs::path& p) {
 
 // The compiler as a path: searched on PATH when it has no slash.
 fs::path find_compiler(const std::string& compiler) {
-  if (compiler.find('/') != std::string::npos) {
-    if (access(compiler.c_str(), X_OK) == 0) return compiler;
-  } else if (const char* path = std::getenv("PATH")) {
-    std::istringstream dirs(path);
-    for (std::string dir; std::getline(dirs, dir, ':');) {
-      const fs::path candidate = fs::path(dir.empty() ? "." : dir) / compiler;
-      if (access(candidate.c_str(), X_OK) == 0) return candidate;
-    }
-  }
+  if (auto found = common::find_program(compiler)) return *found;
   throw Error(ErrorCode::invalid_argument,
               "C++ compiler '" + compiler +
                   "' not found: install g++ (apt-get install g++) or set CXX to a C++20 compiler");

@@ -5,10 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <fstream>
-#include <limits>
 #include <set>
-#include <sstream>
 
 #include "names.hpp"
 #include "yaml_reader.hpp"

@@ -6,14 +6,13 @@
 
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <thread>
 
 #include "cadmus/error.hpp"
+#include "common/find_program.hpp"
 
 extern char** environ;
 
@@ -32,19 +31,10 @@ std::string substitute(std::string arg, const std::string& key, const std::strin
 // reference controller's build folder, so a scenario can name the program
 // that this build made without anyone editing PATH.
 std::string locate(const std::string& program) {
-  if (program.find('/') != std::string::npos) return program;
-  if (const char* path = std::getenv("PATH")) {
-    std::string dirs = path;
-    for (std::size_t start = 0; start <= dirs.size();) {
-      const auto end = std::min(dirs.find(':', start), dirs.size());
-      const std::string candidate = dirs.substr(start, end - start) + "/" + program;
-      if (access(candidate.c_str(), X_OK) == 0) return candidate;
-      start = end + 1;
-    }
-  }
+  if (auto found = common::find_program(program)) return found->string();
   const std::string built = std::string(CADMUS_FIRMWARE_BIN_DIR) + "/" + program;
-  if (access(built.c_str(), X_OK) == 0) return built;
-  return program;
+  if (program.find('/') == std::string::npos && access(built.c_str(), X_OK) == 0) return built;
+  return program;  // posix_spawn then names it in its error
 }
 
 bool wait_for(pid_t pid, double seconds, int& status) {

@@ -43,23 +43,28 @@ class Parser : private YamlReader {
               const std::vector<std::pair<std::string, T>>& options, T& out);
 };
 
-// "name" or "name[3]".
+// "name" or "name[3]"; nullopt for anything else ("name[", "name[x]").
+std::optional<VariableRef> variable_ref(const std::string& text, Location where) {
+  VariableRef v{text, 0, where};
+  const auto open = text.find('[');
+  if (open == std::string::npos) return text.empty() ? std::nullopt : std::optional(v);
+  const auto close = text.find(']', open);
+  const std::string index = text.substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
+  if (open == 0 || close != text.size() - 1 || index.empty() ||
+      index.find_first_not_of("0123456789") != std::string::npos) {
+    return std::nullopt;
+  }
+  v.name = text.substr(0, open);
+  v.element = std::stoul(index);
+  v.indexed = true;
+  return v;
+}
+
 std::optional<VariableRef> Parser::variable(const YAML::Node& n, const std::string& what) {
   const auto text = scalar(n, what);
   if (!text) return std::nullopt;
-  VariableRef v{*text, 0, at(n)};
-  if (const auto open = text->find('['); open != std::string::npos) {
-    const auto close = text->find(']', open);
-    const std::string index = text->substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
-    if (close != text->size() - 1 || index.empty() ||
-        index.find_first_not_of("0123456789") != std::string::npos) {
-      error(n, what + " '" + *text + "' must be a name or name[index]");
-      return std::nullopt;
-    }
-    v.name = text->substr(0, open);
-    v.element = std::stoul(index);
-    v.indexed = true;
-  }
+  auto v = variable_ref(*text, at(n));
+  if (!v) error(n, what + " '" + *text + "' must be a name or name[index]");
   return v;
 }
 
@@ -325,18 +330,13 @@ std::optional<Condition> Parser::condition(const YAML::Node& n, const std::strin
       s.erase(s.find_last_not_of(' ') + 1);
       return s;
     };
-    YAML::Node name_node(trim(text->substr(0, pos)));
+    const auto name = variable_ref(trim(text->substr(0, pos)), at(n));
     const std::string value_text = trim(text->substr(pos + op.size()));
     char* end = nullptr;
     const double value = std::strtod(value_text.c_str(), &end);
-    if (value_text.empty() || *end != '\0' || !std::isfinite(value)) break;
+    if (!name || value_text.empty() || *end != '\0' || !std::isfinite(value)) break;
     Condition c;
-    c.variable = {name_node.Scalar(), 0, at(n)};
-    if (const auto open = c.variable.name.find('['); open != std::string::npos) {
-      c.variable.element = std::strtoul(c.variable.name.c_str() + open + 1, nullptr, 10);
-      c.variable.name.resize(open);
-      c.variable.indexed = true;
-    }
+    c.variable = *name;
     c.comparison = comparison;
     c.value = value;
     c.text = *text;
