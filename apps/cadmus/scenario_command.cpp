@@ -318,7 +318,10 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     fmt::print("  recorded {} steps to {} ({} lost)\n", log->written(), log_path.string(), log->lost());
     if (log->failed()) fmt::print("  recording failed: {}\n", log->failure());
   }
-  if (recorder) fmt::print("  and as CSV to {}\n", recorder->file().string());
+  if (recorder) {
+    fmt::print("  and as CSV to {} ({} rows, {} lost)\n", recorder->file().string(), recorder->written(),
+               recorder->lost());
+  }
   if (log && (record_format == ".mat" || record_format == ".dat")) {
     app::ExportOptions eo;
     eo.log = log_path.string();

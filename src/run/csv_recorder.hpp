@@ -31,6 +31,7 @@ class CsvRecorder final : public RecordSink {
 
   bool push(std::span<const double> record) noexcept override { return ring_.push(record); }
   bool push_event(const EventRecord& event) noexcept override;
+  [[nodiscard]] bool ready() const noexcept override { return !ring_.full() && !events_.full(); }
   void close() override;
   [[nodiscard]] std::uint64_t lost() const noexcept override {
     return ring_.lost() + lost_events_.load(std::memory_order_relaxed);

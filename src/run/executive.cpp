@@ -127,11 +127,22 @@ void Executive::push_record(bool force) noexcept {
   if (!force && !event_this_step_ && k % options_.record_every != 0) return;
   record_[0] = plant_.time_s();
   for (std::size_t i = 0; i < scenario_.record.size(); ++i) record_[i + 1] = scenario_.record[i].value.get();
+  wait_for_sinks();
   for (auto* sink : sinks_) sink->push(record_);
+}
+
+// An offline run owes no deadline: rather than have a sink drop a record
+// because its thread is behind, it waits for that thread.
+void Executive::wait_for_sinks() noexcept {
+  if (options_.clock.mode != scenario::ClockMode::offline) return;
+  for (auto* sink : sinks_) {
+    while (!sink->ready()) std::this_thread::sleep_for(std::chrono::microseconds(50));
+  }
 }
 
 void Executive::push_event(const EventRecord& e) noexcept {
   event_this_step_ = true;
+  wait_for_sinks();
   for (auto* sink : sinks_) sink->push_event(e);
 }
 

@@ -79,6 +79,7 @@ class Executive {
   void publish_sensors() noexcept;
   void push_record(bool force) noexcept;
   void push_event(const EventRecord& e) noexcept;
+  void wait_for_sinks() noexcept;  // offline only: no deadline, so no record is dropped
   void drain_commands(RunResult& result);
   void apply_command(const Command& c, RunResult& result);
   bool may_step() noexcept;  // false while paused (uses up a single step)

@@ -215,6 +215,36 @@ TEST_F(ExecutiveRuns, ScriptedEventsActAtTheirStepAndAppearInTheRecording) {
   }
 }
 
+// An offline run owes no deadline, so a recorder that falls behind is waited
+// for, never dropped from: with a ring of 16 records, 20,000 steps all arrive.
+TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
+  const fs::path file = source_dir / "tests" / "scenarios" / "spindle_offline_everything.yaml";
+  cadmus::plantdef::Diagnostics d(file.string());
+  auto spec = cadmus::scenario::parse_scenario(file, d);
+  ASSERT_TRUE(spec && d.empty()) << d.format();
+  spec->link = {};
+  spec->events.clear();  // its faults name registers of the link removed above
+  spec->duration_s = 20.0;
+  cadmus::plantdef::PlantSpec plant_spec;
+  ASSERT_TRUE(cadmus::plantdef::check_plant(fs::path(spec->folder) / spec->plant_file, d, plant_spec));
+  auto options = cadmus::plantdef::default_build_options();
+  options.cache_dir = work_dir / "cache";
+  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
+  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
+  ASSERT_TRUE(resolved) << d.format();
+  cadmus::run::CsvRecorder recorder(work_dir / "backpressure.csv",
+                                    cadmus::run::record_layout(*spec, plant, *resolved), plant.variables(),
+                                    16);
+  cadmus::run::ExecutiveOptions eo;
+  eo.clock = spec->clock;  // offline
+  cadmus::run::Executive executive(plant, *resolved, nullptr, nullptr, {&recorder}, eo);
+  const auto result = executive.run();
+  EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
+  EXPECT_EQ(result.lost_records, 0u);
+  EXPECT_EQ(recorder.written(), 20001u);
+  EXPECT_EQ(lines_of(work_dir / "backpressure.csv").size(), 20002u);
+}
+
 // Commands from another thread, as the monitor sends them: a paused run
 // steps only when told to, a set command reaches the plant before the next
 // step and is logged as an event, stop ends the run. Every wait is bounded.

@@ -52,6 +52,10 @@ class LogRecorder final : public run::RecordSink {
   // true, a record refused (full ring, wrong size, writer failed) false.
   bool push(std::span<const double> record) noexcept override;
   bool push_event(const run::EventRecord& event) noexcept override;
+  // A failed recorder is ready: its pushes are refused and counted, not waited for.
+  [[nodiscard]] bool ready() const noexcept override {
+    return failed_.load(std::memory_order_relaxed) || (!ring_.full() && !events_->full());
+  }
 
   // Drains both queues, writes the end marker, syncs and closes. Idempotent;
   // never throws: a write failure is reported by failure().

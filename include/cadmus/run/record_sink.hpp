@@ -65,6 +65,10 @@ class RecordSink {
   // false when dropped (counted in lost()).
   virtual bool push(std::span<const double> record) noexcept = 0;
   virtual bool push_event(const EventRecord& event) noexcept = 0;
+  // True when push() and push_event() would both be taken now. An offline run,
+  // which owes no deadline, waits for this instead of losing records; a timed
+  // run never asks. A sink that never refuses keeps the default.
+  [[nodiscard]] virtual bool ready() const noexcept { return true; }
   // Drains what is queued and closes; idempotent. Called after the last push.
   virtual void close() = 0;
   [[nodiscard]] virtual std::uint64_t lost() const noexcept = 0;

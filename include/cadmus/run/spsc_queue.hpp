@@ -24,6 +24,11 @@ class SpscQueue {
     return true;
   }
 
+  // Producer side: true when a push now would be refused.
+  [[nodiscard]] bool full() const noexcept {
+    return head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire) == Capacity;
+  }
+
   bool pop(T& item) noexcept {
     const auto tail = tail_.load(std::memory_order_relaxed);
     if (tail == head_.load(std::memory_order_acquire)) return false;

@@ -42,6 +42,12 @@ class SpscRing {
     return true;
   }
 
+  // Producer side: true when a push now would be refused. Only the consumer
+  // makes room, so a false answer stays true until the producer pushes.
+  [[nodiscard]] bool full() const noexcept {
+    return head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire) == capacity_;
+  }
+
   [[nodiscard]] std::size_t record_size() const noexcept { return record_size_; }
   [[nodiscard]] std::uint64_t lost() const noexcept { return lost_.load(std::memory_order_relaxed); }
 
