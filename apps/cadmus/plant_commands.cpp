@@ -51,13 +51,7 @@ struct Column {
 
 std::vector<Column> columns(const plant::Plant& p) {
   std::vector<Column> out;
-  for (std::size_t i = 0; i < p.variables().size(); ++i) {
-    const auto& v = p.variables()[i];
-    if (v.kind == Kind::constant) continue;
-    for (std::size_t e = 0; e < v.length; ++e) {
-      out.push_back({v.length == 1 ? v.name : fmt::format("{}[{}]", v.name, e), p.handle(i, e)});
-    }
-  }
+  for (const auto& e : plant::recordable_elements(p)) out.push_back({e.name, p.handle(e.variable, e.element)});
   return out;
 }
 

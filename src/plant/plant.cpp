@@ -202,6 +202,18 @@ std::string Plant::non_finite_report(std::int32_t state) const {
   return report;
 }
 
+std::vector<ElementRef> recordable_elements(const Plant& plant) {
+  std::vector<ElementRef> out;
+  for (std::size_t i = 0; i < plant.variables().size(); ++i) {
+    const auto& v = plant.variables()[i];
+    if (v.kind == Kind::constant) continue;
+    for (std::size_t e = 0; e < v.length; ++e) {
+      out.push_back({v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]", i, e});
+    }
+  }
+  return out;
+}
+
 void Plant::reset() noexcept { abi_->reset(instance_); }
 std::int64_t Plant::step_index() const noexcept { return abi_->step_index(instance_); }
 double Plant::time_s() const noexcept {

@@ -244,13 +244,8 @@ void Resolver::events(ResolvedScenario& r) {
 void Resolver::record(ResolvedScenario& r) {
   if (spec_.record.file.empty()) return;
   if (spec_.record.variables.empty()) {
-    for (std::size_t i = 0; i < plant_.variables().size(); ++i) {
-      const auto& v = plant_.variables()[i];
-      if (v.kind == Kind::constant) continue;
-      for (std::size_t e = 0; e < v.length; ++e) {
-        r.record.push_back({v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]",
-                            plant_.handle(i, e), i});
-      }
+    for (const auto& e : plant::recordable_elements(plant_)) {
+      r.record.push_back({e.name, plant_.handle(e.variable, e.element), e.variable});
     }
     return;
   }

@@ -97,4 +97,15 @@ class Plant {
   std::vector<std::size_t> state_variables_;  // indices of states in variables_
 };
 
+// One element of one variable, by name: "omega", or "taps[2]" for an array.
+struct ElementRef {
+  std::string name;
+  std::size_t variable;  // index into Plant::variables()
+  std::size_t element;
+};
+
+// Every variable but the constants, arrays element by element: what a
+// recording holds when nobody chose its columns.
+std::vector<ElementRef> recordable_elements(const Plant& plant);
+
 }  // namespace cadmus::plant
