@@ -17,17 +17,15 @@ configure: setup
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: the most complete demo the project has, ending on its own:
-# the spindle speed loop closed by the reference controller over a pty pair,
-# the controller as timing master, then a table from the recording.
+# The main job: the most complete demo the project has, ending on its own: the
+# satellite-tracking antenna through one whole pass, the reference controller
+# over a pty pair as timing master, paced at 2.5x real time so the browser
+# monitor (its address is printed first) shows the pass as it happens; then
+# the score and where the recording is.
+PACE ?= 2.5
 run: build
-	@$(BUILD)/apps/cadmus/cadmus run scenarios/spindle/scenario_lockstep_pty.yaml \
-	  --record $(BUILD)/spindle_lockstep_pty.csv
-	@echo
-	@echo "from $(BUILD)/spindle_lockstep_pty.csv, every 0.25 s:"
-	@awk -F, 'NR == 1 { printf "%8s %10s %12s %12s\n", "t [s]", "speed", "torque cmd", "load" } \
-	  NR > 1 && (NR - 2) % 250 == 0 { printf "%8.3f %6.1f rpm %8.3f N m %8.3f N m\n", $$1, $$7, $$4, $$5 }' \
-	  $(BUILD)/spindle_lockstep_pty.csv
+	@$(BUILD)/apps/cadmus/cadmus run scenarios/antenna/antenna_lockstep_pty.yaml \
+	  --monitor --pace $(PACE) --record $(BUILD)/antenna_pass.csv
 
 test: build
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -30,6 +30,12 @@ target_link_libraries(cadmus_reference_controller PRIVATE cadmus_fw_linux cadmus
 set_target_properties(cadmus_reference_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
+# The antenna's reference controller: a course project's loop over Protoc16.
+add_executable(antenna_controller examples/antenna_controller.c)
+target_link_libraries(antenna_controller PRIVATE cadmus_fw_linux cadmus_warnings m)
+set_target_properties(antenna_controller PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+
 # Tests. The top level includes CTest after this directory, so testing is enabled here
 # too; BUILD_TESTING=OFF (from the cache or the command line) turns them off.
 if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)

@@ -1,7 +1,8 @@
 add_executable(cadmus main.cpp demo_spindle.cpp generate_cutting_forces.cpp
   plant_commands.cpp
   scenario_command.cpp
-  export_command.cpp)
+  export_command.cpp
+  grade_command.cpp)
 target_link_libraries(cadmus PRIVATE cadmus_core cadmus_warnings fmt::fmt CLI11::CLI11)
 # The plant commands use the library's internal plant-definition headers.
 target_include_directories(cadmus PRIVATE ${PROJECT_SOURCE_DIR}/src)

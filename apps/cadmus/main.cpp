@@ -8,6 +8,7 @@
 #include "demo_spindle.hpp"
 #include "export_command.hpp"
 #include "generate_cutting_forces.hpp"
+#include "grade_command.hpp"
 #include "plant_commands.hpp"
 #include "scenario/parse_scenario.hpp"
 #include "scenario_command.hpp"
@@ -63,6 +64,23 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--monitor", monitor, "a scenario: serve the browser monitor on 127.0.0.1");
   run_cmd->add_option("--monitor-port", monitor_port, "a scenario: the monitor's port (0: any free)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
+  std::string score_json;
+  double pace = -1.0;
+  run_cmd->add_option("--pace", pace, "a lockstep scenario: at most this many simulated s per wall s")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_option("--score-json", score_json, "a scenario: write its score here as JSON");
+
+  cadmus::app::GradeOptions grade;
+  auto* grade_cmd = app.add_subcommand(
+      "grade", "run a controller on a scenario over several seeds and settings; print a scorecard");
+  grade_cmd->add_option("SCENARIO", grade.scenario, "scenario.yaml with a score: section")->required();
+  grade_cmd->add_option("CONTROLLER", grade.controller,
+                        "after --: the controller's command ({device}, {port} as in scenarios); "
+                        "default: the scenario's own");
+  grade_cmd->add_option("--vary", grade.vary,
+                        "name=v1,v2,...: a parameter (or seed) to vary; several give every combination");
+  grade_cmd->add_option("--out-dir", grade.out_dir, "logs, recordings and the scorecard (default grade-NAME)");
+  grade_cmd->add_option("--title", grade.title, "a heading for the scorecard, e.g. the student's name");
 
   cadmus::app::ExportOptions export_options;
   auto* export_cmd = cadmus::app::add_export_subcommand(app, export_options);
@@ -72,12 +90,23 @@ int main(int argc, char** argv) {
     if (spindle_cmd->parsed()) return cadmus::app::run_spindle_demo(spindle);
     if (cutting_cmd->parsed()) return cadmus::app::run_cutting_forces(cutting);
     if (check_cmd->parsed()) return cadmus::app::check_command(plant_file);
+    if (grade_cmd->parsed()) return cadmus::app::grade_command(grade);
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
       if (cadmus::scenario::looks_like_scenario(run.file)) {
-        return cadmus::app::run_scenario_command({run.file, run.duration_s, run.record_csv, timing_json,
-                                                  run.sets, check_only, monitor, monitor_port});
+        cadmus::app::ScenarioRunOptions o;
+        o.file = run.file;
+        o.duration_s = run.duration_s;
+        o.record_csv = run.record_csv;
+        o.timing_json = timing_json;
+        o.sets = run.sets;
+        o.check_only = check_only;
+        o.monitor = monitor;
+        o.monitor_port = monitor_port;
+        o.score_json = score_json;
+        o.pace = pace;
+        return cadmus::app::run_scenario_command(o);
       }
       if (!offline) {
         fmt::print(stderr, "cadmus: error: {} is a plant, which runs with --offline --duration S; "

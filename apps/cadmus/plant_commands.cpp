@@ -90,32 +90,39 @@ void show_progress(double t, double duration, bool final) {
 
 }  // namespace
 
-void apply_set(plant::Plant& p, const std::string& assignment) {
+ParsedSet parse_set(const plant::Plant& p, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
     throw Error(ErrorCode::invalid_argument,
                 "--set '" + assignment + "': expected name=value or name[index]=value");
   }
-  std::string name = assignment.substr(0, eq);
-  std::size_t element = 0;
-  if (const auto bracket = name.find('['); bracket != std::string::npos && name.back() == ']') {
-    element = std::stoul(name.substr(bracket + 1, name.size() - bracket - 2));
-    name = name.substr(0, bracket);
+  ParsedSet out;
+  out.name = assignment.substr(0, eq);
+  if (const auto bracket = out.name.find('['); bracket != std::string::npos && out.name.back() == ']') {
+    out.element = std::stoul(out.name.substr(bracket + 1, out.name.size() - bracket - 2));
+    out.name = out.name.substr(0, bracket);
   }
   const std::string text = assignment.substr(eq + 1);
   char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-    throw Error(ErrorCode::invalid_argument, "--set " + name + ": '" + text + "' is not a finite number");
+  out.value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(out.value)) {
+    throw Error(ErrorCode::invalid_argument, "--set " + out.name + ": '" + text + "' is not a finite number");
   }
-  const auto& info = p.variables()[p.index_of(name)];
+  const auto& info = p.variables()[p.index_of(out.name)];
   if (info.kind == Kind::constant || info.kind == Kind::output) {
     throw Error(ErrorCode::invalid_argument,
-                "--set " + name + ": a " + std::string(plant::to_string(info.kind)) +
+                "--set " + out.name + ": a " + std::string(plant::to_string(info.kind)) +
                     " cannot be set" +
                     (info.kind == Kind::constant ? "; declare it as a parameter" : ""));
   }
-  p.handle(name, element).set(value);
+  out.kind = info.kind;
+  (void)p.handle(out.name, out.element);  // checks the element
+  return out;
+}
+
+void apply_set(plant::Plant& p, const std::string& assignment) {
+  const auto s = parse_set(p, assignment);
+  p.handle(s.name, s.element).set(s.value);
 }
 
 int check_command(const std::string& file) {
@@ -133,6 +140,10 @@ int run_offline_command(const OfflineRunOptions& options) {
   const auto built = build(options.file, false);
   if (!built) return 1;
   auto p = plant::Plant::load(built->shared_object);
+  // Parameters first and a reset, so models built from parameters see them;
+  // then states, inputs and the rest, which a reset would undo.
+  for (const auto& s : options.sets) apply_set(p, s);
+  p.reset();
   for (const auto& s : options.sets) apply_set(p, s);
 
   const double h = p.sample_time_s();

@@ -35,6 +35,7 @@
 #include "run/realtime_setup.hpp"
 #include "run/resolved_scenario.hpp"
 #include "scenario/parse_scenario.hpp"
+#include "scenario/solver_override.hpp"
 
 namespace cadmus::app {
 namespace {
@@ -71,6 +72,11 @@ std::optional<plant::Plant> load_plant(const ScenarioSpec& s) {
   plantdef::PlantSpec plant_spec;
   if (!plantdef::check_plant(file, d, plant_spec)) {
     fmt::print(stderr, "{}", d.format());
+    return std::nullopt;
+  }
+  plantdef::Diagnostics sd(s.file);
+  if (!scenario::apply_solver_override(s.solver, plant_spec.solver, sd)) {
+    fmt::print(stderr, "{}", sd.format());
     return std::nullopt;
   }
   const auto built = plantdef::build_plant(plant_spec, plantdef::default_build_options());
@@ -181,6 +187,7 @@ void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::Reso
                k.unmapped_reads, k.refused_writes, k.saturated_sensors);
   }
   for (const auto& w : result.warnings) fmt::print("  warning: {}\n", w);
+  if (!r.score.empty()) fmt::print("score:\n{}", run::score_table(r.score));
 }
 
 void write_timing_json(const std::string& path, const run::RunResult& r) {
@@ -200,16 +207,40 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   if (!spec) return 1;
   if (options.duration_s > 0) spec->duration_s = options.duration_s;
   if (!options.record_csv.empty()) spec->record.file = options.record_csv;
+  if (options.seed) spec->seed = *options.seed;
+  if (options.pace >= 0.0) {
+    if (spec->clock.mode != scenario::ClockMode::lockstep) {
+      throw Error(ErrorCode::invalid_argument, "--pace applies to a lockstep clock only; " +
+                                                   options.file + " has another (use scaled)");
+    }
+    spec->clock.pace = options.pace;
+  }
+  if (!options.controller.empty()) {
+    if (!spec->controller) spec->controller = scenario::ControllerSpec{};
+    spec->controller->command = options.controller;
+  }
   auto plant = load_plant(*spec);
   if (!plant) return 1;
 
+  // A --set parameter joins the scenario's parameters, which are applied
+  // before the plant's models are built; any other --set wins after them.
+  std::vector<std::string> late_sets;
+  for (const auto& s : options.sets) {
+    const auto set = parse_set(*plant, s);
+    if (set.kind == plant::Kind::parameter) {
+      scenario::VariableRef ref{set.name, set.element, {}, set.element > 0};
+      spec->parameters.push_back({ref, set.value});
+    } else {
+      late_sets.push_back(s);
+    }
+  }
   plantdef::Diagnostics d(options.file);
   auto resolved = run::resolve_scenario(*spec, *plant, d);
   if (!resolved) {
     fmt::print(stderr, "{}", d.format());
     return 1;
   }
-  for (const auto& s : options.sets) apply_set(*plant, s);
+  for (const auto& s : late_sets) apply_set(*plant, s);
   if (options.check_only) {
     fmt::print("{}: ok (plant '{}')\n", options.file, plant->name());
     return 0;
@@ -250,6 +281,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   run::CommandQueue commands;
   std::unique_ptr<monitor::MonitorServer> monitor;
   if (options.monitor) spec->monitor.enabled = true;
+  if (options.no_monitor) spec->monitor.enabled = false;
   if (options.monitor_port >= 0) spec->monitor.port = options.monitor_port;
   if (spec->monitor.enabled) {
     monitor::MonitorOptions mo;
@@ -331,6 +363,17 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     export_command(eo);
   }
   if (!options.timing_json.empty()) write_timing_json(options.timing_json, result);
+  if (!options.score_json.empty()) {
+    std::ofstream out(options.score_json);
+    out << run::score_json(resolved->score);
+    if (!out) throw Error(ErrorCode::invalid_argument, "cannot write the score to '" + options.score_json + "'");
+  }
+  if (options.outcome) {
+    options.outcome->status = std::string(to_string(result.status));
+    options.outcome->reason = result.reason;
+    options.outcome->steps = result.steps;
+    for (const auto& f : resolved->score) options.outcome->score.push_back({f.name(), f.unit(), f.value()});
+  }
   if (monitor && spec->monitor.linger_s > 0) {
     fmt::print("monitor: serving the ended run for {} s more at {}\n", spec->monitor.linger_s, monitor->url());
     std::fflush(stdout);

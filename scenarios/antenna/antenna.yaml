@@ -10,8 +10,9 @@
 # Angles: frame i = east, j = north, k = up; psi from east towards north,
 # theta above the horizon (docs/models/antenna.md).
 # Sampling: the controller's period is `step` (1 ms here); the solver takes
-# `substeps` RK4 steps of 0.1 ms inside it (the thesis's internal step). For a
-# period of P ms set step: P/1000 and substeps: 10 P, keeping internal_step 1e-4.
+# `substeps` RK4 steps of 0.1 ms inside it (the thesis's internal step). A
+# scenario picks another period with `solver: {step: P}`, which keeps the
+# 0.1 ms internal step (docs/scenario-format.md).
 name: antenna
 description: Satellite-tracking antenna, two geared axes with backlash, wind and a satellite pass
 solver:
@@ -63,7 +64,6 @@ constants:
   antenna_radius: {value: 0.150, unit: m, description: r2}
   contact_stiffness: {value: 10.0, unit: N m/rad, description: at the motor shaft}
   elevation_stop_stiffness: {value: 2500.0, unit: N m/rad}
-  internal_step: {value: 1e-4, unit: s, description: "step / substeps, sizes the stiction bands"}
   # Orbit (listing B.5) and dish (thesis 4.3.2).
   earth_radius: {value: 6371e3, unit: m}
   altitude: {value: 200e3, unit: m}
@@ -86,7 +86,7 @@ models:
           .torque_limit_nm = torque_limit, .corner_speed_rad_s = corner_speed,
           .motor_radius_m = motor_radius, .antenna_radius_m = antenna_radius,
           .contact_stiffness_nm_per_rad = contact_stiffness},
-      internal_step
+      substep_s
   elevation:
     type: cadmus::model::antenna::GearedAxis
     init: |
@@ -96,7 +96,7 @@ models:
           .torque_limit_nm = torque_limit, .corner_speed_rad_s = corner_speed,
           .motor_radius_m = motor_radius, .antenna_radius_m = antenna_radius,
           .contact_stiffness_nm_per_rad = contact_stiffness},
-      internal_step
+      substep_s
   satellite:
     type: cadmus::model::antenna::SatelliteTracker
     init: |
@@ -203,6 +203,14 @@ outputs:
     expr: cadmus::model::antenna::signal_strength_v(psi_ref, theta_ref, psi, theta)
     unit: V
     description: received signal strength U (eq. 4.3)
+  error_az:
+    expr: cadmus::model::antenna::wrap_angle_rad(psi_ref - psi)
+    unit: rad
+    description: azimuth tracking error, wrapped to (-pi, pi]
+  error_el:
+    expr: theta_ref - theta
+    unit: rad
+    description: elevation tracking error
   wind_yaw:
     expr: wind.yaw_rad()
     unit: rad

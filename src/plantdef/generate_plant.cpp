@@ -141,6 +141,7 @@ void Generator::constants_and_aliases() {
   e_ << "constexpr double kInf_ = std::numeric_limits<double>::infinity();\n";
   e_ << "constexpr double step_s = " + double_literal(spec_.solver.step_s) + ";\n";
   e_ << "constexpr int kSubsteps_ = " + std::to_string(spec_.solver.substeps) + ";\n";
+  e_ << "constexpr double substep_s = step_s / kSubsteps_;\n";
   e_ << "using State_ = std::array<double, " + std::to_string(n) + ">;\n\n";
 }
 

@@ -28,7 +28,7 @@ constexpr std::string_view cpp_keywords[] = {
 
 // Names the generated code defines for the user's equations.
 constexpr std::string_view reserved[] = {"t", "pi", "sgn", "std", "cadmus",
-                                                      "step_s", "step_index", "rpm"};
+                                                      "step_s", "substep_s", "step_index", "rpm"};
 
 bool is_identifier(std::string_view s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;

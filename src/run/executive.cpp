@@ -277,6 +277,7 @@ bool Executive::step_once(RunResult& result) {
     result.reason = e.what();
     return false;
   }
+  for (auto& f : scenario_.score) f.observe(plant_.time_s());
   publish_sensors();
   if (link_) link_->stepped(static_cast<std::uint64_t>(plant_.step_index()));
   push_record(false);
@@ -304,6 +305,7 @@ void Executive::run_lockstep(RunResult& result) {
       std::chrono::duration<double>(options_.clock.stall_timeout_s));
   while (!done(result)) {
     if (paused_ && !single_step_) {  // the controller waits for its reply meanwhile
+      pace_anchor_ns_ = -1;  // a paced run resumes at its pace, not in a burst
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
@@ -322,7 +324,24 @@ void Executive::run_lockstep(RunResult& result) {
     }
     (void)may_step();
     if (!step_once(result)) return;
+    hold_pace();
   }
+}
+
+// A paced lockstep run waits, after a step, until wall time has caught up
+// with simulated time / pace: the controller stays the master, but a person
+// watching the monitor sees the run unfold (docs/scenario-format.md).
+void Executive::hold_pace() noexcept {
+  if (!(options_.clock.pace > 0.0)) return;
+  const std::int64_t now = monotonic_ns();
+  if (pace_anchor_ns_ < 0) {
+    pace_anchor_ns_ = now;
+    pace_anchor_s_ = plant_.time_s();
+    return;
+  }
+  const auto due = pace_anchor_ns_ + static_cast<std::int64_t>(
+                                         (plant_.time_s() - pace_anchor_s_) / options_.clock.pace * 1e9);
+  if (due > now) sleep_until_ns(due);
 }
 
 // Realtime (wall period = the sampling period) and scaled (period / factor):

@@ -89,6 +89,7 @@ class Executive {
 
   void run_offline(RunResult& result);
   void run_lockstep(RunResult& result);
+  void hold_pace() noexcept;
   void run_clocked(RunResult& result, double wall_period_s);
 
   plant::Plant& plant_;
@@ -103,6 +104,8 @@ class Executive {
   bool single_step_ = false;
   bool stop_requested_ = false;
   std::int64_t run_start_ns_ = 0;
+  std::int64_t pace_anchor_ns_ = -1;  // paced lockstep: wall time at pace_anchor_s_
+  double pace_anchor_s_ = 0.0;
 };
 
 }  // namespace cadmus::run

@@ -92,9 +92,14 @@ std::optional<plant::Handle> Resolver::lookup(const VariableRef& v, std::vector<
   return plant_.handle(index, v.element);
 }
 
+// Parameters first, then a reset, so that models built from parameters (a
+// seed, a size) are built from the scenario's values; then states and inputs.
 void Resolver::overrides() {
+  for (const auto& o : spec_.parameters) {
+    if (auto h = lookup(o.variable, {Kind::parameter}, "override")) h->set(o.value);
+  }
+  plant_.reset();
   const std::pair<const std::vector<scenario::Override>*, std::vector<Kind>> sections[] = {
-      {&spec_.parameters, {Kind::parameter}},
       {&spec_.initial, {Kind::state, Kind::variable}},
       {&spec_.inputs, {Kind::input}}};
   for (const auto& [list, kinds] : sections) {
@@ -264,6 +269,14 @@ std::optional<ResolvedScenario> Resolver::run() {
   }
   events(r);
   record(r);
+  for (const auto& sc : spec_.score) {
+    if (auto h = lookup(sc.variable, {}, "score '" + sc.name + "'")) {
+      const auto& info = plant_.variables()[plant_.index_of(sc.variable.name)];
+      const bool fraction = sc.kind == scenario::ScoreKind::fraction_above ||
+                            sc.kind == scenario::ScoreKind::fraction_below;
+      r.score.emplace_back(sc, *h, !sc.unit.empty() ? sc.unit : fraction ? "" : info.unit);
+    }
+  }
   for (auto& s : r.sensors) {  // each sensor's noise is its own reproducible stream
     model::RandomSpec noise;
     noise.distribution = model::RandomDistribution::normal;

@@ -15,6 +15,7 @@
 #include "cadmus/plant/plant.hpp"
 #include "cadmus/run/record_sink.hpp"
 #include "scenario/scenario_spec.hpp"
+#include "score.hpp"
 
 namespace cadmus::run {
 
@@ -83,6 +84,7 @@ struct ResolvedScenario {
   std::vector<ScheduledEvent> events;
   std::vector<ConditionCheck> stop_when;
   std::vector<RecordColumn> record;
+  std::vector<ScoreFigure> score;
   std::int64_t duration_steps = 0;  // 0: until a stop condition or the controller ends it
 };
 

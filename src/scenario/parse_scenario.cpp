@@ -15,7 +15,8 @@ using plantdef::YamlReader;
 
 const std::vector<std::string> top_fields = {
     "plant", "description", "parameters", "initial", "inputs", "clock", "link", "registers",
-    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller", "monitor"};
+    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller", "monitor",
+    "solver", "score"};
 
 class Parser : private YamlReader {
  public:
@@ -37,6 +38,9 @@ class Parser : private YamlReader {
   void record(const YAML::Node& n, RecordSpec& r);
   void controller(const YAML::Node& n, ScenarioSpec& s);
   void monitor(const YAML::Node& n, MonitorSpec& m);
+  void solver(const YAML::Node& n, SolverOverride& o);
+  void score(const YAML::Node& n, std::vector<ScoreSpec>& out);
+  std::optional<ScoreSpec> score_item(const YAML::Node& key, const YAML::Node& value);
   std::optional<std::int64_t> integer(const YAML::Node& n, const std::string& what);
   template <class T>
   void choose(const YAML::Node& n, const std::string& what,
@@ -113,7 +117,8 @@ void Parser::clock(const YAML::Node& n, ClockSpec& c) {
     return;
   }
   if (!expect_map(n, "clock")) return;
-  check_fields(n, {"mode", "factor", "stall_timeout", "priority", "cpu", "overrun"}, "clock");
+  check_fields(n, {"mode", "factor", "stall_timeout", "pace", "priority", "cpu", "overrun"},
+               "clock");
   if (const auto m = n["mode"]) {
     choose<ClockMode>(m, "clock mode",
                       {{"offline", ClockMode::offline}, {"realtime", ClockMode::realtime},
@@ -131,6 +136,10 @@ void Parser::clock(const YAML::Node& n, ClockSpec& c) {
   if (const auto s = n["stall_timeout"]) {
     c.stall_timeout_s = number(s, "stall timeout").value_or(2.0);
     if (!(c.stall_timeout_s > 0.0)) error(s, "stall timeout must be a positive time in seconds");
+  }
+  if (const auto p = n["pace"]) {
+    c.pace = number(p, "clock pace").value_or(0.0);
+    if (!(c.pace >= 0.0)) error(p, "clock pace must be 0 (no limit) or simulated seconds per wall second");
   }
   if (const auto p = n["priority"]) {
     c.priority = static_cast<int>(integer(p, "priority").value_or(0));
@@ -463,6 +472,67 @@ void Parser::monitor(const YAML::Node& n, MonitorSpec& m) {
   if (const auto l = n["linger"]) m.linger_s = number(l, "monitor linger").value_or(0.0);
 }
 
+void Parser::solver(const YAML::Node& n, SolverOverride& o) {
+  o.where = at(n);
+  if (!expect_map(n, "solver")) return;
+  check_fields(n, {"step", "substeps"}, "solver");
+  if (const auto h = n["step"]) {
+    o.step_s = number(h, "solver step");
+    if (o.step_s && !(*o.step_s > 0.0)) error(h, "solver step must be a positive time in seconds");
+  }
+  if (const auto k = n["substeps"]) o.substeps = positive_integer(k, "solver substeps");
+}
+
+// `name: {rms: variable, from: s, until: s, threshold: x, unit: text}`.
+std::optional<ScoreSpec> Parser::score_item(const YAML::Node& key, const YAML::Node& value) {
+  static const std::vector<std::pair<std::string, ScoreKind>> kinds = {
+      {"mean", ScoreKind::mean},         {"rms", ScoreKind::rms},
+      {"max_abs", ScoreKind::max_abs},   {"max", ScoreKind::max},
+      {"min", ScoreKind::min},           {"fraction_above", ScoreKind::fraction_above},
+      {"fraction_below", ScoreKind::fraction_below}};
+  ScoreSpec sc;
+  sc.where = at(key);
+  sc.name = scalar(key, "a score name").value_or("");
+  if (!expect_map(value, "score '" + sc.name + "'")) return std::nullopt;
+  check_fields(value, {"mean", "rms", "max_abs", "max", "min", "fraction_above", "fraction_below",
+                       "threshold", "from", "until", "unit"},
+               "score '" + sc.name + "'");
+  int found = 0;
+  for (const auto& [word, kind] : kinds) {
+    if (const auto v = value[word]) {
+      ++found;
+      sc.kind = kind;
+      if (auto ref = variable(v, "a scored variable")) sc.variable = *ref;
+    }
+  }
+  if (found != 1) {
+    error(value, "score '" + sc.name + "' needs exactly one of mean, rms, max_abs, max, min, "
+                 "fraction_above, fraction_below: the variable it measures");
+    return std::nullopt;
+  }
+  const bool fraction = sc.kind == ScoreKind::fraction_above || sc.kind == ScoreKind::fraction_below;
+  if (const auto t = value["threshold"]) {
+    sc.threshold = number(t, "score threshold").value_or(0.0);
+    if (!fraction) error(t, "a threshold belongs to fraction_above or fraction_below only");
+  } else if (fraction) {
+    error(value, "score '" + sc.name + "' needs 'threshold', the level it counts against");
+  }
+  if (const auto f = value["from"]) sc.from_s = number(f, "score from").value_or(0.0);
+  if (const auto u = value["until"]) {
+    sc.until_s = number(u, "score until").value_or(sc.until_s);
+    if (!(sc.until_s > sc.from_s)) error(u, "score until must be after from");
+  }
+  if (const auto u = value["unit"]) sc.unit = scalar(u, "score unit").value_or("");
+  return sc;
+}
+
+void Parser::score(const YAML::Node& n, std::vector<ScoreSpec>& out) {
+  if (!expect_map(n, "score")) return;
+  for (const auto& item : n) {
+    if (auto sc = score_item(item.first, item.second)) out.push_back(*sc);
+  }
+}
+
 void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
   if (!root.IsMap()) {
     error(root, "a scenario file must be a mapping with plant, clock, link, ...");
@@ -508,6 +578,8 @@ void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
   if (const auto n = root["events"]) events(n, s.events);
   if (const auto n = root["controller"]) controller(n, s);
   if (const auto n = root["monitor"]) monitor(n, s.monitor);
+  if (const auto n = root["solver"]) solver(n, s.solver);
+  if (const auto n = root["score"]) score(n, s.score);
   if (!s.link.registers.empty() && s.link.transport == Transport::none) {
     error(root["registers"], "registers need a link: add link: {transport: serial or udp, ...}");
   }

@@ -25,6 +25,7 @@ struct ClockSpec {
   Location where;
   double factor = 1.0;           // scaled: simulated seconds per wall second
   double stall_timeout_s = 2.0;  // lockstep: wall seconds without a complete command set
+  double pace = 0.0;  // lockstep: at most this many simulated s per wall s; 0 = no limit
   int priority = 0;              // realtime/scaled: SCHED_FIFO priority, 0 = do not ask
   int cpu = -1;                  // pin the executive thread to this CPU, -1 = do not
   OverrunPolicy overrun = OverrunPolicy::skip;
@@ -144,6 +145,29 @@ struct MonitorSpec {
   double linger_s = 0.0;  // keep serving this long after the run ends, for a last look
 };
 
+// The plant's solver as the scenario runs it: another sampling period (and
+// with it the solver's substeps) than the plant file's.
+struct SolverOverride {
+  std::optional<double> step_s;
+  std::optional<int> substeps;  // unset with a step: keep the plant's internal step
+  Location where;
+};
+
+enum class ScoreKind { mean, rms, max_abs, max, min, fraction_above, fraction_below };
+
+// One figure of the end-of-run score, over the steps whose end time is in
+// [from_s, until_s].
+struct ScoreSpec {
+  std::string name;
+  ScoreKind kind = ScoreKind::mean;
+  VariableRef variable;
+  double threshold = 0.0;  // fraction_above, fraction_below
+  double from_s = 0.0;
+  double until_s = std::numeric_limits<double>::infinity();
+  std::string unit;  // printed after the value
+  Location where;
+};
+
 struct ScenarioSpec {
   std::string file;
   std::string folder;  // relative paths are taken from here
@@ -162,6 +186,8 @@ struct ScenarioSpec {
   std::vector<Event> events;
   std::optional<ControllerSpec> controller;
   MonitorSpec monitor;
+  SolverOverride solver;
+  std::vector<ScoreSpec> score;
 };
 
 }  // namespace cadmus::scenario

@@ -1,0 +1,22 @@
+// `cadmus grade SCENARIO [--vary name=v1,v2,...]... [-- CONTROLLER ARGS...]`:
+// one controller run over every combination of the varied values (seeds, wind
+// strengths, ...), each run's score collected into a scorecard an instructor
+// can hand back (docs/cli.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace cadmus::app {
+
+struct GradeOptions {
+  std::string scenario;
+  std::vector<std::string> vary;        // name=v1,v2,...; `seed` is the scenario's seed
+  std::vector<std::string> controller;  // empty: the scenario's own controller
+  std::string out_dir;                  // runs' logs and recordings, scorecard.csv and .md
+  std::string title;                    // printed atop the scorecard (e.g. the student's name)
+};
+
+int grade_command(const GradeOptions& options);
+
+}  // namespace cadmus::app
