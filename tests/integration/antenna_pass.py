@@ -1,0 +1,106 @@
+"""The antenna scenario's reference result (scenarios/antenna/README.md,
+"Expected results"): the whole pass over a pty pair in lockstep with the
+reference controller, then the same through `cadmus grade`, one-axis mode and
+a 10 ms sampling period.
+
+Bounds, and why: the signal is 10 exp(-(e_az^2 + e_el^2) / 0.04^2) V (SPEC
+section 4), so a mean above 9.5 V needs the pointing error well inside 0.04 rad
+for nearly the whole pass; the reference controller's figures at 5 ms are
+9.97 V mean, 0.998 of the steps above 5 V (the first second, slewing from east
+onto the rising satellite, is below). Torques are within the 30 N m limit by
+construction of the plant's envelope; a figure above it would be a plant bug.
+The score must also agree with the recording: the CSV keeps every second step,
+so its mean differs from the score's (every step) by the signal's change over
+a step, far below 0.01 V."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+cadmus, scenarios, work = sys.argv[1:4]
+os.makedirs(work, exist_ok=True)
+scenario = os.path.join(scenarios, "antenna", "antenna_lockstep_pty.yaml")
+failures = []
+
+
+def check(name, ok, detail):
+    print(("ok   " if ok else "FAIL ") + name + ": " + detail)
+    if not ok:
+        failures.append(name)
+
+
+def run(tag, *extra, scenario_file=scenario):
+    score_file = os.path.join(work, tag + ".json")
+    record = os.path.join(work, tag + ".csv")
+    p = subprocess.run([cadmus, "run", scenario_file, "--score-json", score_file, "--record", record, *extra],
+                       capture_output=True, text=True)
+    check(tag + " exit", p.returncode == 0, f"status {p.returncode}; {p.stdout[-400:]} {p.stderr[-400:]}")
+    with open(score_file) as f:
+        return json.load(f), record, p.stdout
+
+
+def column(record, name):
+    with open(record) as f:
+        rows = list(csv.DictReader(f))
+    return [float(r[name]) for r in rows]
+
+
+# The whole pass at 5 ms with wind up to 30 m/s.
+score, record, out = run("pass")
+check("mean signal", score["mean_signal"] > 9.5, f"{score['mean_signal']:.4f} V > 9.5 V")
+check("above 5 V", score["above_5V"] > 0.98, f"{score['above_5V']:.4f} > 0.98")
+check("rms error el", score["rms_error_el"] < 0.005, f"{score['rms_error_el']:.2e} rad < 5e-3 rad")
+check("rms error az", score["rms_error_az"] < 0.01, f"{score['rms_error_az']:.2e} rad < 1e-2 rad")
+for axis in ("az", "el"):
+    peak = score["peak_torque_" + axis]
+    check("peak torque " + axis, 0.0 < peak <= 30.0 + 1e-9, f"{peak:.3f} N m in (0, 30]")
+check("wind blew", score["mean_wind"] > 5.0, f"mean wind {score['mean_wind']:.2f} m/s")
+signal = column(record, "signal")
+csv_mean = sum(signal) / len(signal)
+check("score = recording", abs(csv_mean - score["mean_signal"]) < 0.01,
+      f"CSV mean {csv_mean:.5f} V vs score {score['mean_signal']:.5f} V")
+check("score printed", "score:" in out and "mean_signal" in out, "the summary lists the score")
+t = column(record, "time_s")
+check("whole pass", abs(t[-1] - 155.2) < 1e-6, f"last record at {t[-1]} s")
+
+# cadmus grade: run 1 repeats the settings above, so its figures must be the
+# same to the last digit (a lockstep run does not depend on timing); a
+# different wind seed must give a different wind.
+grade_dir = os.path.join(work, "grade")
+p = subprocess.run([cadmus, "grade", scenario, "--vary", "wind_seed=1,7", "--out-dir", grade_dir,
+                    "--title", "reference controller"], capture_output=True, text=True)
+check("grade exit", p.returncode == 0, f"status {p.returncode}; {p.stdout[-300:]} {p.stderr[-300:]}")
+with open(os.path.join(grade_dir, "scorecard.csv")) as f:
+    card = list(csv.DictReader(f))
+check("grade rows", len(card) == 2 and all(r["status"] == "finished" for r in card), str(card))
+if len(card) == 2:
+    same = all(float(card[0][k]) == score[k] for k in score)
+    check("grade repeats the run", same, f"{card[0]} vs {score}")
+    check("seed changes the wind", float(card[1]["mean_wind"]) != float(card[0]["mean_wind"]),
+          f"{card[0]['mean_wind']} vs {card[1]['mean_wind']}")
+    check("scorecard text", "# Scorecard: reference controller" in p.stdout, "heading printed")
+
+# One-axis mode: the elevation follows the satellite exactly from the first
+# step on (the record at t = 0 is the initial state, before any step).
+score1, record1, _ = run("azimuth_only", "--set", "axis_mode=1")
+check("one axis: elevation exact", max(abs(v) for v in column(record1, "error_el")[1:]) == 0.0,
+      "error_el is 0 on every record after t = 0")
+check("one axis: signal", score1["mean_signal"] > 9.5, f"{score1['mean_signal']:.4f} V")
+
+# A 10 ms sampling period (solver: {step: 0.01} keeps the 0.1 ms internal step).
+slow = os.path.join(work, "antenna_10ms.yaml")
+with open(scenario) as f:
+    text = f.read()
+text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
+text = text.replace("solver: {step: 0.005}", "solver: {step: 0.01}")
+text = text.replace('--period, "0.005"', '--period, "0.01"')
+with open(slow, "w") as f:
+    f.write(text)
+score10, record10, out10 = run("period_10ms", scenario_file=slow)
+check("10 ms steps", "15520 steps of 0.01 s" in out10, out10.splitlines()[3] if len(out10.splitlines()) > 3 else out10)
+check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
+
+print("antenna pass:", "ok" if not failures else "FAILED " + ", ".join(failures))
+sys.exit(1 if failures else 0)
