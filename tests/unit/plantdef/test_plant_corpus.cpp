@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario/parse_scenario.hpp"
 #include "plantdef/parse_plant.hpp"
 
 namespace fs = std::filesystem;
@@ -56,12 +57,12 @@ TEST(PlantCorpus, EveryGoodFileChecksClean) {
   }
 }
 
-// The plants the project ships (scenario files, named scenario*.yaml, are not plants).
+// The plants the project ships (scenario files, with a top-level `plant:`, are not plants).
 TEST(PlantCorpus, EveryShippedPlantChecksClean) {
   int plants = 0;
   for (const auto& e : fs::recursive_directory_iterator(fs::path(CADMUS_SOURCE_DIR) / "scenarios")) {
     const auto& p = e.path();
-    if (p.extension() != ".yaml" || p.filename().string().rfind("scenario", 0) == 0) continue;
+    if (p.extension() != ".yaml" || cadmus::scenario::looks_like_scenario(p)) continue;
     cadmus::plantdef::Diagnostics d(p.string());
     cadmus::plantdef::PlantSpec spec;
     EXPECT_TRUE(cadmus::plantdef::check_plant(p, d, spec)) << d.format();
