@@ -49,6 +49,12 @@ parameters:
     max: 2
     description: "0 both axes driven; 1 azimuth only (elevation follows the satellite); 2 elevation only"
   pass_time_offset: {value: 0.0, unit: s, min: -600, max: 600, description: satellite time at t = 0 after the rise}
+  # The orbit (listing B.5; the course's options): these act at reset, when the
+  # satellite's rise is found again; an orbit that never rises is refused then.
+  altitude: {value: 200e3, unit: m, min: 100e3, max: 2000e3}
+  orbit_period: {value: 1800.0, unit: s, min: 600, max: 7200, description: "sped up for the course (a real 200 km orbit takes 5300 s)"}
+  inclination: {value: 0.2617993877991494, unit: rad, min: 0, max: 3.141592653589793, description: 15 degrees}
+  node_longitude: {value: 3.151592653589793, unit: rad, min: -6.283185307179586, max: 6.283185307179586, description: "pi + 0.01: the listing's 90 degrees, Earth-fixed"}
 constants:
   # SPEC section 4's table (listing B.3).
   az_total_inertia: {value: 0.00017, unit: kg m^2, description: split half to the motor}
@@ -66,10 +72,6 @@ constants:
   elevation_stop_stiffness: {value: 2500.0, unit: N m/rad}
   # Orbit (listing B.5) and dish (thesis 4.3.2).
   earth_radius: {value: 6371e3, unit: m}
-  altitude: {value: 200e3, unit: m}
-  orbit_period: {value: 1800.0, unit: s}
-  inclination: {value: 0.2617993877991494, unit: rad, description: 15 degrees}
-  node_longitude: {value: 3.151592653589793, unit: rad, description: "pi + 0.01: the listing's 90 degrees, Earth-fixed"}
   sidereal_day: {value: 86164.091, unit: s}
   rise_elevation: {value: -0.017453292519943295, unit: rad, description: -1 degree}
   dish_radius: {value: 0.45, unit: m}
@@ -199,6 +201,13 @@ outputs:
     expr: satellite.look_angles(t + pass_time_offset).elevation_rad
     unit: rad
     description: satellite elevation
+  satellite_set:
+    expr: "t + pass_time_offset >= satellite.set_time_s() ? 1.0 : 0.0"
+    description: 1 once the satellite has set (the pass is over)
+  pass_length:
+    expr: satellite.set_time_s()
+    unit: s
+    description: the pass's length, rise to set
   signal:
     expr: cadmus::model::antenna::signal_strength_v(psi_ref, theta_ref, psi, theta)
     unit: V

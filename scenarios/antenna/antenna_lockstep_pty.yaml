@@ -21,7 +21,7 @@ registers:
   4: {direction: sensor, encoding: unsigned, scale: 1e-3, variable: signal, name: signal strength}
   10: {direction: command, encoding: signed, scale: 1e-3, variable: torque_az, name: azimuth torque}
   11: {direction: command, encoding: signed, scale: 1e-3, variable: torque_el, name: elevation torque}
-duration: 155.2                    # the pass, rise (t = 0) to set
+finish_when: "satellite_set > 0"   # the pass, rise (t = 0) to set: 155.2 s for the default orbit
 record: {file: antenna_pass.csv, every: 2}
 score:
   mean_signal: {mean: signal, unit: V}

@@ -113,7 +113,12 @@ Plant Plant::load(const std::filesystem::path& shared_object) {
                 shared_object.string() + " was built for another plant interface version; "
                                          "rebuild it with this cadmus");
   }
-  void* instance = abi->create();
+  void* instance = nullptr;
+  try {  // rethrown from here, as in reset()
+    instance = abi->create();
+  } catch (const std::exception& e) {
+    throw Error(ErrorCode::invalid_argument, std::string("plant '") + abi->name + "': " + e.what());
+  }
   return Plant(std::move(library), abi, instance);
 }
 
@@ -214,7 +219,16 @@ std::vector<ElementRef> recordable_elements(const Plant& plant) {
   return out;
 }
 
-void Plant::reset() noexcept { abi_->reset(instance_); }
+// An exception from the plant's code is rethrown as one made here: the
+// original's type information lives in the plant's shared object, which may be
+// unloaded before a caller up the stack reads the message.
+void Plant::reset() {
+  try {
+    abi_->reset(instance_);
+  } catch (const std::exception& e) {
+    throw Error(ErrorCode::invalid_argument, "plant '" + std::string(name()) + "': " + e.what());
+  }
+}
 std::int64_t Plant::step_index() const noexcept { return abi_->step_index(instance_); }
 double Plant::time_s() const noexcept {
   return static_cast<double>(step_index()) * abi_->sample_time_s;

@@ -240,6 +240,10 @@ void Generator::reset_and_step() {
   for (const auto& v : spec_.variables) {
     e_ << "    " + v.name + " = " + (v.is_array ? storage_type(v) : "") + initial_value(v) + ";\n";
   }
+  // Every model is first built once on the side: a constructor that refuses
+  // the parameters throws here, before any model is destroyed, so the plant
+  // stays whole (the caller reports the error).
+  for (const auto& m : spec_.models) e_ << "    (void)make_" + m.name + "_();\n";
   for (const auto& m : spec_.models) {
     e_ << "    std::destroy_at(&" + m.name + ");\n    ::new (static_cast<void*>(&" + m.name +
               ")) " + m.name + "_type_(make_" + m.name + "_());\n";

@@ -235,6 +235,13 @@ void Executive::publish_live(const RunResult& result) noexcept {
 }
 
 bool Executive::stop_condition(RunResult& result) {
+  for (const auto& c : scenario_.finish_when) {
+    if (c.holds()) {
+      result.status = RunStatus::finished;
+      result.reason = "finish condition '" + c.text + "' holds";
+      return true;
+    }
+  }
   for (const auto& c : scenario_.stop_when) {
     if (c.holds()) {
       result.status = RunStatus::stopped;

@@ -98,7 +98,12 @@ void Resolver::overrides() {
   for (const auto& o : spec_.parameters) {
     if (auto h = lookup(o.variable, {Kind::parameter}, "override")) h->set(o.value);
   }
-  plant_.reset();
+  try {
+    plant_.reset();
+  } catch (const Error& e) {
+    d_.error(spec_.parameters.empty() ? scenario::Location{} : spec_.parameters.front().variable.where,
+             std::string("the plant refuses these parameters: ") + e.what());
+  }
   const std::pair<const std::vector<scenario::Override>*, std::vector<Kind>> sections[] = {
       {&spec_.initial, {Kind::state, Kind::variable}},
       {&spec_.inputs, {Kind::input}}};
@@ -266,6 +271,9 @@ std::optional<ResolvedScenario> Resolver::run() {
   disturbances(r);
   for (const auto& c : spec_.stop_when) {
     if (auto check = condition(c)) r.stop_when.push_back(*check);
+  }
+  for (const auto& c : spec_.finish_when) {
+    if (auto check = condition(c)) r.finish_when.push_back(*check);
   }
   events(r);
   record(r);

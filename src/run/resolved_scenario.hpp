@@ -83,6 +83,7 @@ struct ResolvedScenario {
   std::vector<DisturbanceFeed> disturbances;
   std::vector<ScheduledEvent> events;
   std::vector<ConditionCheck> stop_when;
+  std::vector<ConditionCheck> finish_when;
   std::vector<RecordColumn> record;
   std::vector<ScoreFigure> score;
   std::int64_t duration_steps = 0;  // 0: until a stop condition or the controller ends it

@@ -15,7 +15,7 @@ using plantdef::YamlReader;
 
 const std::vector<std::string> top_fields = {
     "plant", "description", "parameters", "initial", "inputs", "clock", "link", "registers",
-    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller", "monitor",
+    "disturbances", "duration", "stop_when", "finish_when", "record", "seed", "events", "controller", "monitor",
     "solver", "score"};
 
 class Parser : private YamlReader {
@@ -33,6 +33,7 @@ class Parser : private YamlReader {
   void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
   void source_fields(const YAML::Node& v, DisturbanceBinding& d);
   std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
+  void conditions(const YAML::Node& n, const std::string& what, std::vector<Condition>& out);
   void events(const YAML::Node& n, std::vector<Event>& out);
   void actions(const YAML::Node& e, Event& ev);
   void record(const YAML::Node& n, RecordSpec& r);
@@ -392,6 +393,17 @@ void Parser::actions(const YAML::Node& e, Event& ev) {
   if (ev.actions.empty()) error(e, "an event needs something to do: set, offset, scale or fault");
 }
 
+// One condition or a list of them.
+void Parser::conditions(const YAML::Node& n, const std::string& what, std::vector<Condition>& out) {
+  if (n.IsSequence()) {
+    for (const auto& c : n) {
+      if (auto cond = condition(c, what)) out.push_back(*cond);
+    }
+  } else if (auto cond = condition(n, what)) {
+    out.push_back(*cond);
+  }
+}
+
 void Parser::events(const YAML::Node& n, std::vector<Event>& out) {
   if (n.IsNull()) return;
   if (!n.IsSequence()) {
@@ -560,18 +572,12 @@ void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
       error(n, "duration must be a positive time in seconds");
     }
   }
-  if (const auto n = root["stop_when"]) {
-    if (n.IsSequence()) {
-      for (const auto& c : n) {
-        if (auto cond = condition(c, "stop condition")) s.stop_when.push_back(*cond);
-      }
-    } else if (auto cond = condition(n, "stop condition")) {
-      s.stop_when.push_back(*cond);
-    }
-  }
-  if (!root["duration"] && !root["stop_when"] && s.clock.mode != ClockMode::lockstep) {
-    error(root, "the scenario needs 'duration' or 'stop_when' (only a lockstep run may end on "
-                "its controller alone)");
+  if (const auto n = root["stop_when"]) conditions(n, "stop condition", s.stop_when);
+  if (const auto n = root["finish_when"]) conditions(n, "finish condition", s.finish_when);
+  if (!root["duration"] && !root["stop_when"] && !root["finish_when"] &&
+      s.clock.mode != ClockMode::lockstep) {
+    error(root, "the scenario needs 'duration', 'finish_when' or 'stop_when' (only a lockstep run "
+                "may end on its controller alone)");
   }
   if (const auto n = root["record"]) record(n, s.record);
   if (const auto n = root["seed"]) s.seed = static_cast<std::uint64_t>(integer(n, "seed").value_or(1));

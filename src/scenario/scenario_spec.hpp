@@ -181,6 +181,7 @@ struct ScenarioSpec {
   double duration_s = 0.0;
   Location duration_at;
   std::vector<Condition> stop_when;
+  std::vector<Condition> finish_when;  // the run's natural end: ends it as finished
   RecordSpec record;
   std::uint64_t seed = 1;
   std::vector<Event> events;

@@ -63,7 +63,9 @@ check("score = recording", abs(csv_mean - score["mean_signal"]) < 0.01,
       f"CSV mean {csv_mean:.5f} V vs score {score['mean_signal']:.5f} V")
 check("score printed", "score:" in out and "mean_signal" in out, "the summary lists the score")
 t = column(record, "time_s")
-check("whole pass", abs(t[-1] - 155.2) < 1e-6, f"last record at {t[-1]} s")
+pass_length = column(record, "pass_length")[-1]
+check("whole pass", abs(pass_length - 155.2) < 0.05 and pass_length <= t[-1] < pass_length + 0.005 + 1e-9,
+      f"the run stops at {t[-1]} s, the first step after the set at {pass_length:.4f} s")
 
 # cadmus grade: run 1 repeats the settings above, so its figures must be the
 # same to the last digit (a lockstep run does not depend on timing); a
@@ -99,7 +101,19 @@ text = text.replace('--period, "0.005"', '--period, "0.01"')
 with open(slow, "w") as f:
     f.write(text)
 score10, record10, out10 = run("period_10ms", scenario_file=slow)
-check("10 ms steps", "15520 steps of 0.01 s" in out10, out10.splitlines()[3] if len(out10.splitlines()) > 3 else out10)
+check("10 ms steps", "15520 steps of 0.01 s" in out10, "15520 steps of 0.01 s in the summary")
+
+# The orbit is a set of parameters: a steeper, slower orbit gives another pass,
+# run to its own set; one that never rises is refused before the run, named.
+score_o, record_o, _ = run("other_orbit", "--set", "inclination=1.4", "--set", "orbit_period=3000")
+other_length = column(record_o, "pass_length")[-1]
+check("other orbit", other_length > 200 and column(record_o, "time_s")[-1] >= other_length,
+      f"pass of {other_length:.2f} s run to its end")
+check("other orbit signal", score_o["mean_signal"] > 9.5, f"{score_o['mean_signal']:.4f} V")
+p = subprocess.run([cadmus, "run", scenario, "--check", "--set", "altitude=100e3", "--set", "inclination=0.5",
+                    "--set", "node_longitude=1.5707963"], capture_output=True, text=True)
+check("orbit that never rises", p.returncode == 1 and "the orbit never rises" in p.stderr,
+      f"status {p.returncode}: {p.stderr.strip()}")
 check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
 
 print("antenna pass:", "ok" if not failures else "FAILED " + ", ".join(failures))

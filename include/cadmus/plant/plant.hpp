@@ -80,7 +80,9 @@ class Plant {
   // One sampling period; throws cadmus::Error naming the first state that is
   // not finite, the time, and the last finite values of all states.
   void step_checked();
-  void reset() noexcept;
+  // Throws cadmus::Error when a model refuses the parameters (its constructor
+  // throws); the plant is then left as it was.
+  void reset();
 
   [[nodiscard]] std::int64_t step_index() const noexcept;
   [[nodiscard]] double time_s() const noexcept;  // step_index x sample time
