@@ -30,6 +30,15 @@ target_link_libraries(cadmus_reference_controller PRIVATE cadmus_fw_linux cadmus
 set_target_properties(cadmus_reference_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
+# The spindle scenario's example controllers (scenarios/spindle/README.md): small
+# programs on the library, as a student would write them.
+foreach(law sliding_mode hysteresis)
+  add_executable(cadmus_spindle_${law} examples/spindle_${law}.c examples/spindle_loop.c)
+  target_link_libraries(cadmus_spindle_${law} PRIVATE cadmus_fw_linux cadmus_warnings)
+  set_target_properties(cadmus_spindle_${law} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+    C_EXTENSIONS OFF)
+endforeach()
+
 # Tests. The top level includes CTest after this directory, so testing is enabled here
 # too; BUILD_TESTING=OFF (from the cache or the command line) turns them off.
 if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)

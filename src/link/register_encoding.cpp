@@ -1,6 +1,7 @@
-// Raw bits <-> engineering values for the four register encodings (docs/protocols.md).
+// Raw bits <-> engineering values for the five register encodings (docs/protocols.md).
 #include "cadmus/link/register_encoding.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -58,6 +59,8 @@ Encoded encode(const RegisterSpec& spec, double value) noexcept {
       return encode_counter(value);
     case Encoding::float32:
       return encode_float32(value);
+    case Encoding::pwm:
+      return round_and_clamp(value / spec.scale + spec.offset, 0.0, 1023.0);
   }
   return {0, EncodeStatus::not_finite};
 }
@@ -73,6 +76,9 @@ double decode(const RegisterSpec& spec, std::uint32_t raw) noexcept {
       return static_cast<double>(raw & 0xFFFFu);
     case Encoding::float32:
       return static_cast<double>(std::bit_cast<float>(raw));
+    case Encoding::pwm:  // a duty cannot exceed 100 %: anything above 1023 is 1023
+      return (static_cast<double>(std::min<std::uint32_t>(raw & 0xFFFFu, 1023u)) - spec.offset) *
+             spec.scale;
   }
   return 0.0;
 }

@@ -26,10 +26,11 @@ void check_kind(const RegisterSpec& s) {
     case Encoding::signed_scaled:
     case Encoding::counter:
     case Encoding::float32:
+    case Encoding::pwm:
       break;
     default:
       reject(s, "encoding " + std::to_string(static_cast<int>(s.encoding)) +
-                    " is not one of unsigned, signed, counter, float32");
+                    " is not one of unsigned, signed, counter, float32, pwm");
   }
   // A wrapping count has no meaning as an actuator command: a controller writes levels.
   if (s.encoding == Encoding::counter && s.direction == Direction::command)
@@ -40,13 +41,36 @@ void check_numbers(const RegisterSpec& s) {
   if (!std::isfinite(s.offset)) reject(s, "offset " + std::to_string(s.offset) + " is not finite");
   if (!std::isfinite(s.scale) || s.scale == 0.0)
     reject(s, "scale " + std::to_string(s.scale) + " must be finite and non-zero");
-  if (s.offset != 0.0 && s.encoding != Encoding::unsigned_offset)
-    reject(s, "offset " + std::to_string(s.offset) + " applies to the unsigned encoding only");
-  const bool takes_scale =
-      s.encoding == Encoding::unsigned_offset || s.encoding == Encoding::signed_scaled;
+  const bool takes_offset = s.encoding == Encoding::unsigned_offset || s.encoding == Encoding::pwm;
+  if (s.offset != 0.0 && !takes_offset)
+    reject(s, "offset " + std::to_string(s.offset) +
+                  " applies to the unsigned and pwm encodings only");
+  const bool takes_scale = takes_offset || s.encoding == Encoding::signed_scaled;
   if (s.scale != 1.0 && !takes_scale)
     reject(s, "scale " + std::to_string(s.scale) +
-                  " applies to the unsigned and signed encodings only");
+                  " applies to the unsigned, signed and pwm encodings only");
+}
+
+void check_pwm(const RegisterSpec& s) {
+  if (s.encoding != Encoding::pwm) {
+    if (s.pwm_period_ticks != 0 || s.pwm_phase_ticks != 0)
+      reject(s, "a PWM period or phase applies to the pwm encoding only");
+    if (s.encoder_pulses_per_rev != 0)
+      reject(s, "an encoder's count difference needs the pwm encoding (a counter register "
+                "takes its encoder in the scenario)");
+    return;
+  }
+  if (s.pwm_period_ticks <= 0)
+    reject(s, "a pwm register needs a PWM period of at least 1 clock tick, got " +
+                  std::to_string(s.pwm_period_ticks));
+  if (s.pwm_phase_ticks < 0 || s.pwm_phase_ticks >= s.pwm_period_ticks)
+    reject(s, "the PWM receiver's phase must be 0.." + std::to_string(s.pwm_period_ticks - 1) +
+                  " ticks, got " + std::to_string(s.pwm_phase_ticks));
+  if (s.encoder_pulses_per_rev < 0 || s.encoder_pulses_per_rev > (std::int64_t{1} << 31))
+    reject(s, "encoder pulses per revolution must be 1..2^31, got " +
+                  std::to_string(s.encoder_pulses_per_rev));
+  if (s.encoder_pulses_per_rev > 0 && s.direction == Direction::command)
+    reject(s, "an encoder is a sensor, not a command");
 }
 
 }  // namespace
@@ -63,6 +87,7 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
     if (!valid_id(s.id)) reject(s, "id outside 0.." + std::to_string(register_count - 1));
     check_kind(s);
     check_numbers(s);
+    check_pwm(s);
     const int n = width(s.encoding);
     if (!valid_id(s.id + n - 1))
       reject(s, "a float32 needs registers " + std::to_string(s.id) + " and " +
@@ -80,6 +105,11 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
     // rather than whatever raw 0 happens to mean (-32 N m for the thesis's encoding).
     store_raw(s, encode(s, 0.0).raw);
     if (s.direction == Direction::command) refresh_command(s);
+    if (s.encoding == Encoding::pwm) {
+      const auto i = static_cast<std::size_t>(s.id);
+      pwm_lines_[i].emplace(s.pwm_period_ticks, s.pwm_phase_ticks);
+      if (s.encoder_pulses_per_rev > 0) encoders_[i].emplace(s.encoder_pulses_per_rev);
+    }
   }
   std::vector<std::uint16_t> commands;
   for (int id = 0; id < register_count; ++id) {
@@ -112,6 +142,11 @@ bool RegisterMap::write_raw(int id, std::uint16_t raw) noexcept {
   // is known, and counted once, when the high half arrives.
   if (spec.encoding == Encoding::float32 && !slot.low_half && (raw & 0x7F80u) == 0x7F80u)
     ++counters_.nonfinite_commands;
+  if (spec.encoding == Encoding::pwm) {
+    // The plant gets what the receiver measured, not what the controller meant to send.
+    command_value_[static_cast<std::size_t>(id)] = decode(spec, through_pwm_line(spec, raw));
+    return true;
+  }
   refresh_command(spec);
   return true;
 }
@@ -144,13 +179,23 @@ void RegisterMap::set_sensor(int id, double value) noexcept {
     ++counters_.misdirected_sets;
     return;
   }
+  auto& encoder = encoders_[static_cast<std::size_t>(id)];
+  if (encoder) {
+    // The value is the shaft angle; the register carries its counts over the period.
+    const auto counts = encoder->period(value);
+    if (!counts) {
+      ++counters_.nonfinite_sensors;
+      return;
+    }
+    value = static_cast<double>(*counts) * s->scale;
+  }
   const Encoded e = encode(*s, value);
   if (e.status == EncodeStatus::not_finite) {
     ++counters_.nonfinite_sensors;
     return;
   }
   if (e.status == EncodeStatus::saturated) ++counters_.saturated_sensors;
-  store_raw(*s, e.raw);
+  store_raw(*s, s->encoding == Encoding::pwm ? through_pwm_line(*s, e.raw) : e.raw);
 }
 
 double RegisterMap::value(int id) const noexcept {
@@ -192,6 +237,11 @@ void RegisterMap::store_raw(const RegisterSpec& spec, std::uint32_t raw) noexcep
   }
   raw_[i] = static_cast<std::uint16_t>(raw >> 16);
   raw_[i + 1] = static_cast<std::uint16_t>(raw & 0xFFFFu);
+}
+
+std::uint32_t RegisterMap::through_pwm_line(const RegisterSpec& spec, std::uint32_t raw) noexcept {
+  const std::uint16_t value = raw > 1023u ? std::uint16_t{1023} : static_cast<std::uint16_t>(raw);
+  return pwm_lines_[static_cast<std::size_t>(spec.id)]->transmit(value);  // built with the map
 }
 
 // A float32 is decoded after either half arrives; the value the executive sees is only

@@ -29,6 +29,8 @@ class Parser : private YamlReader {
   void link(const YAML::Node& n, LinkSpec& l);
   void registers(const YAML::Node& n, LinkSpec& l);
   std::optional<RegisterBinding> register_binding(const YAML::Node& key, const YAML::Node& value);
+  void pwm_line(const YAML::Node& n, const std::string& context, link::RegisterSpec& spec);
+  void encoder(const YAML::Node& n, const std::string& context, RegisterBinding& r);
   void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
   void source_fields(const YAML::Node& v, DisturbanceBinding& d);
   std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
@@ -190,7 +192,8 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
     error(value, context + " must be a mapping with direction, encoding and variable");
     return std::nullopt;
   }
-  check_fields(value, {"direction", "encoding", "offset", "scale", "variable", "encoder", "name"},
+  check_fields(value, {"direction", "encoding", "offset", "scale", "variable", "encoder", "pwm",
+                       "name"},
                context);
   if (const auto d = value["direction"]) {
     choose<Direction>(d, "direction", {{"command", Direction::command}, {"sensor", Direction::sensor}},
@@ -201,10 +204,11 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
   if (const auto e = value["encoding"]) {
     choose<Encoding>(e, "encoding",
                      {{"unsigned", Encoding::unsigned_offset}, {"signed", Encoding::signed_scaled},
-                      {"counter", Encoding::counter}, {"float32", Encoding::float32}},
+                      {"counter", Encoding::counter}, {"float32", Encoding::float32},
+                      {"pwm", Encoding::pwm}},
                      r.spec.encoding);
   } else {
-    error(key, context + " needs 'encoding': unsigned, signed, counter or float32");
+    error(key, context + " needs 'encoding': unsigned, signed, counter, float32 or pwm");
   }
   if (const auto o = value["offset"]) r.spec.offset = number(o, "offset of " + context).value_or(0.0);
   if (const auto s = value["scale"]) r.spec.scale = number(s, "scale of " + context).value_or(1.0);
@@ -213,19 +217,74 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
   } else {
     error(key, context + " needs 'variable', the plant variable it carries");
   }
-  if (const auto enc = value["encoder"]) {
-    if (expect_map(enc, "encoder of " + context)) {
-      check_fields(enc, {"pulses_per_rev"}, "encoder of " + context);
-      if (const auto p = enc["pulses_per_rev"]) {
-        r.encoder_pulses_per_rev = number(p, "pulses per revolution").value_or(0.0);
-        if (!(r.encoder_pulses_per_rev > 0.0)) error(p, "pulses per revolution must be positive");
-      } else {
-        error(enc, "encoder needs 'pulses_per_rev'");
-      }
-    }
+  if (const auto enc = value["encoder"]) encoder(enc, context, r);
+  if (const auto p = value["pwm"]) {
+    if (r.spec.encoding == Encoding::pwm) pwm_line(p, context, r.spec);
+    else error(p, context + ": 'pwm' settings apply to encoding pwm only");
+  } else if (r.spec.encoding == Encoding::pwm) {
+    error(key, context + " needs 'pwm: {clock_hz: ..., frequency_hz: ...}', its PWM line");
   }
   r.spec.name = value["name"] ? value["name"].Scalar() : r.variable.text();
   return r;
+}
+
+// `encoder: {pulses_per_rev: P}`: on a counter, the encoder's count (the run quantises
+// the angle); on a pwm sensor, its count difference per period (the register map runs
+// the emulator and the decoder).
+void Parser::encoder(const YAML::Node& enc, const std::string& context, RegisterBinding& r) {
+  if (!expect_map(enc, "encoder of " + context)) return;
+  check_fields(enc, {"pulses_per_rev"}, "encoder of " + context);
+  const auto p = enc["pulses_per_rev"];
+  if (!p) {
+    error(enc, "encoder needs 'pulses_per_rev'");
+    return;
+  }
+  const double pulses = number(p, "pulses per revolution").value_or(0.0);
+  if (!(pulses > 0.0)) {
+    error(p, "pulses per revolution must be positive");
+    return;
+  }
+  if (r.spec.encoding != Encoding::pwm) {
+    r.encoder_pulses_per_rev = pulses;
+    return;
+  }
+  if (r.spec.direction == Direction::command) error(enc, context + ": an encoder is a sensor");
+  if (pulses != std::floor(pulses) || pulses > 2147483648.0)
+    error(p, "pulses per revolution must be a whole number up to 2^31, got " + p.Scalar());
+  else
+    r.spec.encoder_pulses_per_rev = static_cast<std::int64_t>(pulses);
+}
+
+// `pwm: {clock_hz: C, frequency_hz: F, phase: f}`: one PWM period is C / F clock ticks,
+// which must be whole; the receiver's periods start f x period later (0 <= f < 1).
+void Parser::pwm_line(const YAML::Node& n, const std::string& context, link::RegisterSpec& spec) {
+  const std::string what = "pwm of " + context;
+  if (!expect_map(n, what)) return;
+  check_fields(n, {"clock_hz", "frequency_hz", "phase"}, what);
+  const auto clock = n["clock_hz"];
+  const auto frequency = n["frequency_hz"];
+  if (!clock || !frequency) {
+    error(n, what + " needs 'clock_hz' and 'frequency_hz'");
+    return;
+  }
+  const auto c = number(clock, "PWM clock");
+  const auto f = number(frequency, "PWM frequency");
+  if (!c || !f) return;
+  if (!(*c > 0.0) || !std::isfinite(*c)) return error(clock, "PWM clock must be a positive rate in Hz");
+  if (!(*f > 0.0) || !std::isfinite(*f)) return error(frequency, "PWM frequency must be a positive rate in Hz");
+  const double ticks = *c / *f;
+  if (ticks < 1.0 || ticks != std::floor(ticks) || ticks > 4503599627370496.0) {
+    error(frequency, "the PWM period clock_hz / frequency_hz = " + std::to_string(ticks) +
+                         " must be a whole number of clock ticks, at least 1");
+    return;
+  }
+  spec.pwm_period_ticks = static_cast<std::int64_t>(ticks);
+  if (const auto ph = n["phase"]) {
+    const double phase = number(ph, "PWM receiver phase").value_or(0.0);
+    if (!(phase >= 0.0 && phase < 1.0)) return error(ph, "PWM receiver phase must be in [0, 1) of a period");
+    spec.pwm_phase_ticks = static_cast<std::int64_t>(std::round(phase * ticks));
+    if (spec.pwm_phase_ticks >= spec.pwm_period_ticks) spec.pwm_phase_ticks = spec.pwm_period_ticks - 1;
+  }
 }
 
 void Parser::registers(const YAML::Node& n, LinkSpec& l) {

@@ -1,4 +1,4 @@
-// The four register encodings between raw bits and engineering values (docs/protocols.md,
+// The five register encodings between raw bits and engineering values (docs/protocols.md,
 // "Registers"; SPEC section 6: the thesis's torques are (raw - 512) x 0.0625 N m).
 #pragma once
 
@@ -15,7 +15,8 @@ struct Encoded {
   EncodeStatus status = EncodeStatus::in_range;
 };
 
-// The raw bits that represent `value`, rounded to the nearest raw count. Out of range: the
+// The raw bits that represent `value`, rounded to the nearest raw count (pwm: 0..1023, the
+// 10-bit value before it goes on the line). Out of range: the
 // nearest end, status saturated. NaN (and infinity for a counter, which has no ends): status
 // not_finite, raw 0.
 [[nodiscard]] Encoded encode(const RegisterSpec& spec, double value) noexcept;

@@ -9,7 +9,9 @@
 #include <string_view>
 #include <vector>
 
+#include "cadmus/emulate/encoder_difference.hpp"
 #include "cadmus/emulate/input_signaller.hpp"
+#include "cadmus/emulate/pwm_line.hpp"
 
 namespace cadmus::link {
 
@@ -20,8 +22,9 @@ enum class Direction { command, sensor };
 
 // docs/protocols.md, "Encodings": unsigned_offset is value = (raw - offset) x scale,
 // signed_scaled is value = int16(raw) x scale, counter is raw modulo 2^16 (sensors only),
-// float32 is an IEEE single over two registers, the high half in id, the low half in id + 1.
-enum class Encoding { unsigned_offset, signed_scaled, counter, float32 };
+// float32 is an IEEE single over two registers, the high half in id, the low half in id + 1,
+// pwm is a 10-bit value 0..1023 carried over a PWM line (value = (raw - offset) x scale).
+enum class Encoding { unsigned_offset, signed_scaled, counter, float32, pwm };
 
 struct RegisterSpec {
   int id = 0;  // 0..25; a float32 occupies id and id + 1
@@ -29,7 +32,15 @@ struct RegisterSpec {
   Direction direction = Direction::command;
   Encoding encoding = Encoding::unsigned_offset;
   double offset = 0;  // unsigned_offset only: the raw value (may be fractional) that means zero
-  double scale = 1;   // unsigned_offset and signed_scaled: engineering units per raw count
+  double scale = 1;   // unsigned_offset, signed_scaled, pwm: engineering units per raw count
+  // pwm only: each command written, and each sensor value set, is one period of this many
+  // clock ticks through a PWM generator and receiver (emulate::PwmLine); the receiver's
+  // periods start phase ticks after the generator's.
+  std::int64_t pwm_period_ticks = 0;
+  std::int64_t pwm_phase_ticks = 0;
+  // pwm sensors only, > 0: the value set is a shaft angle [rad] and the register carries
+  // the counts an encoder of this many lines gives per period (emulate::EncoderDifference).
+  std::int64_t encoder_pulses_per_rev = 0;
 };
 
 // Raw register values and their meaning. Single-threaded: the link and the executive share one
@@ -52,8 +63,9 @@ class RegisterMap {
   // used twice (a float32 uses id and id + 1), an empty or repeated name, an encoding or
   // direction that is not one of the enumerators, a counter used as a command, a scale that
   // is zero or not finite, an offset that is not finite, or an offset or scale on an encoding
-  // that takes none (offset belongs to unsigned_offset only; counter and float32 take
-  // neither).
+  // that takes none (offset belongs to unsigned_offset and pwm; counter and float32 take
+  // neither), a pwm register without a positive period or with a phase outside
+  // 0 .. period - 1, PWM or encoder settings on another encoding, or an encoder on a command.
   explicit RegisterMap(std::vector<RegisterSpec> specs);
 
   // --- used by the protocols (the controller's side) ---
@@ -77,11 +89,14 @@ class RegisterMap {
 
   // --- used by the executive (the plant's side) ---
 
-  // The decoded engineering value of a command register given by its spec id. Before the
-  // first write a command holds the encoding of 0. A float32 written as NaN or infinity keeps
+  // The decoded engineering value of a command register given by its spec id (for pwm,
+  // of the value the PWM receiver measured). Before the first write a command holds the
+  // encoding of 0. A float32 written as NaN or infinity keeps
   // its last finite value. 0 for an id that does not start a command register.
   [[nodiscard]] double command_value(int id) const noexcept;
-  // Encodes a sensor value into the register(s) of the sensor whose spec id this is. Values
+  // Encodes a sensor value into the register(s) of the sensor whose spec id this is (a pwm
+  // sensor: through its PWM line; with an encoder, `value` is the angle and the count
+  // difference since the previous call is what is encoded). Values
   // beyond the encoding's range are clamped to the nearest end and counted; NaN leaves the
   // register unchanged and is counted; an id that does not start a sensor is counted.
   void set_sensor(int id, double value) noexcept;
@@ -107,12 +122,16 @@ class RegisterMap {
   [[nodiscard]] std::uint32_t raw_of(const RegisterSpec& spec) const noexcept;
   void store_raw(const RegisterSpec& spec, std::uint32_t raw) noexcept;
   void refresh_command(const RegisterSpec& spec) noexcept;
+  [[nodiscard]] std::uint32_t through_pwm_line(const RegisterSpec& spec, std::uint32_t raw) noexcept;
 
   std::vector<RegisterSpec> specs_;
   std::array<Slot, register_count> slots_{};
   std::array<std::uint16_t, register_count> raw_{};
   std::array<double, register_count> command_value_{};  // by spec id: last finite decoded value
   std::uint32_t command_mask_ = 0;                      // bit id set: a command register
+  // By spec id, built with the map so that nothing allocates per step.
+  std::array<std::optional<emulate::PwmLine>, register_count> pwm_lines_{};
+  std::array<std::optional<emulate::EncoderDifference>, register_count> encoders_{};
   // The lockstep trigger: the input signaller of SPEC section 7 over the command registers.
   std::optional<emulate::InputSignaller> signaller_;
   std::uint32_t ever_written_mask_ = 0;
