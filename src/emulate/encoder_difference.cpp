@@ -15,8 +15,7 @@ std::optional<std::int32_t> EncoderDifference::period(double angle_rad) noexcept
   if (!count) return std::nullopt;
   if (!started_) {
     // The lines start at the shaft's first position: no edges for getting there.
-    emulator_ = EncoderEmulator(emulator_.counts_per_revolution() / 4, kMaxCommandEdges, 1,
-                                angle_rad);
+    (void)emulator_.set_position(angle_rad);  // quantise() accepted it above
     decoder_ = QuadratureDecoder(levels_for_count(*count), *count);
     started_ = true;
     return 0;

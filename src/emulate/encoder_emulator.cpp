@@ -81,6 +81,16 @@ void EncoderEmulator::begin_period(double position_rad, std::int64_t ticks_avail
   deliverable_ = planned_ > 0 ? std::min(planned_, available_ / delay_) : 0;
 }
 
+bool EncoderEmulator::set_position(double position_rad) noexcept {
+  const auto count = quantise(position_rad);
+  if (!count) return false;
+  target_count_ = *count;
+  start_count_ = *count;
+  direction_ = 1;
+  planned_ = deliverable_ = delay_ = next_index_ = 0;
+  return true;
+}
+
 std::optional<EncoderEdge> EncoderEmulator::next_edge() noexcept {
   if (next_index_ >= deliverable_) return std::nullopt;
   ++next_index_;

@@ -52,6 +52,12 @@ class EncoderEmulator {
   void begin_period(double position_rad, std::int64_t ticks_available) noexcept;
   void begin_period(double position_rad) noexcept { begin_period(position_rad, ticks_per_period_); }
 
+  // Puts the shaft at `position_rad` with no edges for getting there, as when an
+  // encoder is switched on: the lines take the levels of its count, nothing is
+  // owed, and time goes on from where it was. False (and nothing changes) for a
+  // position quantise() rejects.
+  bool set_position(double position_rad) noexcept;
+
   // The period's edges in time order, then nullopt. The _until form returns an
   // edge only if it happens at or before `tick`, for a consumer that samples.
   [[nodiscard]] std::optional<EncoderEdge> next_edge() noexcept;

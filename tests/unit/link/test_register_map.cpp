@@ -237,9 +237,9 @@ TEST(RegisterMap, RefusesBadMapsNamingTheRegister) {
   expect_rejected({command(0, "i", Encoding::signed_scaled, 0, inf)}, "'i' (id 0): scale");
   expect_rejected({command(0, "o", Encoding::unsigned_offset, inf, 1)}, "'o' (id 0): offset");
   expect_rejected({command(0, "s", Encoding::signed_scaled, 3, 1)},
-                  "'s' (id 0): offset 3.000000 applies to the unsigned encoding only");
+                  "'s' (id 0): offset 3.000000 applies to the unsigned and pwm encodings only");
   expect_rejected({sensor(0, "c", Encoding::counter, 0, 2)},
-                  "'c' (id 0): scale 2.000000 applies to the unsigned and signed encodings only");
+                  "'c' (id 0): scale 2.000000 applies to the unsigned, signed and pwm encodings only");
   expect_rejected({sensor(0, "f", Encoding::float32, 0, 0.5)}, "'f' (id 0): scale 0.5");
   expect_rejected({command(0, "enc", Encoding::counter)},
                   "'enc' (id 0): the counter encoding is for sensors only");
