@@ -19,6 +19,7 @@ RAMP_END = RAMP_FINAL / RAMP_SLOPE  # 1.2566 s
 DISTURBANCE_START = 8.0             # s
 COUNT_SPEED = 2 * math.pi / (4096 * 0.001)  # one encoder count per 1 ms period [rad/s]
 SETTLE_BAND = COUNT_SPEED / RPM     # 14.6 rpm: the encoder's speed resolution
+# settling_s: from the end of the ramp until |error| stays within SETTLE_BAND.
 # Windows (start, end) in s; the steady window leaves the settling out.
 WINDOWS = {"ramp": (0.0, RAMP_END), "steady": (3.0, DISTURBANCE_START),
            "disturbance": (DISTURBANCE_START, 12.0)}
@@ -55,10 +56,15 @@ def metrics(t, w, torque):
     for ti, ei in zip(t, error):
         if RAMP_END <= ti < DISTURBANCE_START and abs(ei) > SETTLE_BAND:
             last_out = ti
-    out["settling_s"] = last_out - RAMP_END
+    # Still leaving the band in the last 0.1 s before the load: it never settles.
+    out["settling_s"] = None if last_out >= DISTURBANCE_START - 0.1 else last_out - RAMP_END
     out["peak_torque_nm"] = max(abs(x) for x in torque)
     out["final_rpm"] = w[-1] / RPM
     return out
+
+
+def settling(m):
+    return "never" if m["settling_s"] is None else f"{m['settling_s']:.3f}"
 
 
 def main(argv):
@@ -76,7 +82,7 @@ def main(argv):
     print("|---|---|---|---|---|---|")
     for name, m in table.items():
         print(f"| {name} | {m['ramp_rms_rpm']:.1f} / {m['ramp_max_rpm']:.1f} "
-              f"| {m['steady_rms_rpm']:.1f} / {m['steady_max_rpm']:.1f} | {m['settling_s']:.3f} "
+              f"| {m['steady_rms_rpm']:.1f} / {m['steady_max_rpm']:.1f} | {settling(m)} "
               f"| {m['disturbance_rms_rpm']:.1f} / {m['disturbance_max_rpm']:.1f} "
               f"| {m['peak_torque_nm']:.1f} |")
     if json_path:

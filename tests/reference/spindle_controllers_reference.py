@@ -149,9 +149,12 @@ def main(argv):
         want = table.metrics(*simulate(LAWS[name]()))
         measured[name] = got
         for key, value in want.items():
-            if abs(got[key] - value) > AGREEMENT_RPM[name]:
+            if (got[key] is None) != (value is None):
+                failures.append(f"{name}: {key} is {got[key]} in {path}, {value} recomputed")
+            elif value is not None and abs(got[key] - value) > AGREEMENT_RPM[name]:
                 failures.append(f"{name}: {key} is {got[key]:.9g} in {path}, {value:.9g} recomputed")
-        print(f"{name}: " + ", ".join(f"{k} {v:.4g}" for k, v in sorted(got.items())))
+        print(f"{name}: " + ", ".join(f"{k} {v:.4g}" if v is not None else f"{k} never"
+                                      for k, v in sorted(got.items())))
     check_claims(measured, failures)
     for f in failures:
         print("FAIL " + f)
