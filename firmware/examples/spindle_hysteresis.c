@@ -1,5 +1,5 @@
 /* Hysteresis (bang-bang) speed control of the spindle (SPEC section 5, thesis 5.3), over
- * the 10-bit PWM registers of scenarios/spindle/spindle_hysteresis.yaml.
+ * the 10-bit PWM registers of scenarios/spindle/scenario_hysteresis.yaml.
  *
  * Full torque up while the speed is more than H below the reference, full torque down
  * while it is more than H above, and the last choice in between: a relay with a band.

@@ -1,5 +1,5 @@
 /* Sliding-mode speed control of the spindle (SPEC section 5, thesis 5.3), over the
- * 10-bit PWM registers of scenarios/spindle/spindle_sliding_mode.yaml.
+ * 10-bit PWM registers of scenarios/spindle/scenario_sliding_mode.yaml.
  *
  * Plant: J w' = T - b w - T_d with J = 0.07 kg m^2, b = 0.008 N m s/rad, |T| <= 35 N m,
  * |T_d| <= 10 N m. Tracking error e = r - w, sliding surface s = e + lambda * int(e) dt.

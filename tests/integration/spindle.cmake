@@ -10,7 +10,7 @@ add_test(NAME spindle_clean
 set_tests_properties(spindle_clean PROPERTIES FIXTURES_SETUP spindle_clean LABELS integration)
 foreach(c ${spindle_controllers})
   add_test(NAME spindle_run_${c}
-    COMMAND $<TARGET_FILE:cadmus> run ${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_${c}.yaml
+    COMMAND $<TARGET_FILE:cadmus> run ${PROJECT_SOURCE_DIR}/scenarios/spindle/scenario_${c}.yaml
             --record ${spindle_out}/${c}.csv)
   set_tests_properties(spindle_run_${c} PROPERTIES FIXTURES_SETUP spindle_${c}
     FIXTURES_REQUIRED spindle_clean
