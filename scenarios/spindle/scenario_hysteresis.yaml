@@ -21,6 +21,15 @@ disturbances:
   # one interruption per turn at 1200 rpm.
   load_torque: {source: pulse, amplitude: 10, period: 0.05, duty: 0.5, start: 8}
 duration: 12
+# Printed at the end (and by --score-json): the reference is constant 1200 rpm after
+# 1.257 s, so the speed's extremes give the error there; the RMS figures of README.md's
+# table need the ramp and come from the recording (compare_controllers.py).
+score:
+  speed_min_steady: {min: speed_rpm, from: 3, until: 8}
+  speed_max_steady: {max: speed_rpm, from: 3, until: 8}
+  speed_min_cutting: {min: speed_rpm, from: 8}
+  speed_max_cutting: {max: speed_rpm, from: 8}
+  peak_torque: {max_abs: motor_torque}
 record: {file: spindle_hysteresis.csv}
 controller:
   command: [cadmus_spindle_hysteresis, --serial, "{device}"]

@@ -11,7 +11,7 @@ set_tests_properties(spindle_clean PROPERTIES FIXTURES_SETUP spindle_clean LABEL
 foreach(c ${spindle_controllers})
   add_test(NAME spindle_run_${c}
     COMMAND $<TARGET_FILE:cadmus> run ${PROJECT_SOURCE_DIR}/scenarios/spindle/scenario_${c}.yaml
-            --record ${spindle_out}/${c}.csv)
+            --record ${spindle_out}/${c}.csv --score-json ${spindle_out}/${c}.score.json)
   set_tests_properties(spindle_run_${c} PROPERTIES FIXTURES_SETUP spindle_${c}
     FIXTURES_REQUIRED spindle_clean
     ENVIRONMENT CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache LABELS integration)

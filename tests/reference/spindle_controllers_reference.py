@@ -13,6 +13,7 @@ checked against bounds derived from the encoder's resolution.
 usage: spindle_controllers_reference.py NAME=RECORDING.csv ...  (NAME: pid, pid_ccde,
        sliding_mode, hysteresis)
 """
+import json
 import math
 import os
 import sys
@@ -139,6 +140,28 @@ def check_claims(m, failures):
               "hysteresis ripple beyond its band of 2 counts plus 2 counts of delay")
 
 
+def check_score(name, csv_path, failures):
+    """The run's own score (--score-json beside the recording) against the recording."""
+    score_path = csv_path[:-len(".csv")] + ".score.json"
+    if not os.path.exists(score_path):
+        failures.append(f"{name}: no score file {score_path}")
+        return
+    with open(score_path) as f:
+        score = json.load(f)
+    t, w, torque = table.read(csv_path)
+    rpm = [x / RPM for x in w]
+
+    def window(start, end=math.inf):
+        return [v for ti, v in zip(t, rpm) if start <= ti <= end + 1e-9]
+    want = {"speed_min_steady": min(window(3, 8)), "speed_max_steady": max(window(3, 8)),
+            "speed_min_cutting": min(window(8)), "speed_max_cutting": max(window(8)),
+            "peak_torque": max(abs(x) for x in torque)}
+    for key, value in want.items():
+        # The CSV prints 17 significant digits: the same doubles.
+        if key not in score or abs(score[key] - value) > 1e-9 * max(1.0, abs(value)):
+            failures.append(f"{name}: score {key} is {score.get(key)}, the recording gives {value}")
+
+
 def main(argv):
     failures, measured = [], {}
     for arg in argv:
@@ -148,6 +171,7 @@ def main(argv):
         got = table.metrics(*table.read(path))
         want = table.metrics(*simulate(LAWS[name]()))
         measured[name] = got
+        check_score(name, path, failures)
         for key, value in want.items():
             if (got[key] is None) != (value is None):
                 failures.append(f"{name}: {key} is {got[key]} in {path}, {value} recomputed")
