@@ -30,6 +30,14 @@ target_link_libraries(cadmus_reference_controller PRIVATE cadmus_fw_linux cadmus
 set_target_properties(cadmus_reference_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
+# The 3-axis CNC scenario's controller (scenarios/cnc): PID with feed-forward per axis.
+add_executable(cadmus_cnc_axis_controller examples/cnc_axis_controller.c)
+find_library(CADMUS_MATH_LIBRARY m)
+target_link_libraries(cadmus_cnc_axis_controller PRIVATE cadmus_fw_linux cadmus_warnings
+  $<$<BOOL:${CADMUS_MATH_LIBRARY}>:${CADMUS_MATH_LIBRARY}>)
+set_target_properties(cadmus_cnc_axis_controller PROPERTIES C_STANDARD 99
+  C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+
 # Tests. The top level includes CTest after this directory, so testing is enabled here
 # too; BUILD_TESTING=OFF (from the cache or the command line) turns them off.
 if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)

@@ -11,6 +11,7 @@
 #include "cadmus/model/disturbance/function_source.hpp"
 #include "cadmus/model/disturbance/pulse_train.hpp"
 #include "cadmus/model/disturbance/random_source.hpp"
+#include "cadmus/model/trajectory/gcode_source.hpp"
 #include "plantdef/names.hpp"
 
 namespace cadmus::run {
@@ -138,6 +139,28 @@ void Resolver::registers(ResolvedScenario& r) {
   }
 }
 
+// A recorded file that is not there: the error says so, with the command that
+// makes it when the scenario names one (`made_by`).
+void require_file(const std::filesystem::path& file, const scenario::DisturbanceBinding& b) {
+  std::error_code error;
+  if (std::filesystem::is_regular_file(file, error)) return;
+  std::string message = "file '" + file.string() + "' does not exist";
+  if (!b.made_by.empty()) message += "; make it with: " + b.made_by;
+  throw Error(ErrorCode::invalid_argument, message);
+}
+
+model::trajectory::GcodeSourceSpec gcode_spec(const scenario::DisturbanceBinding& b) {
+  using model::trajectory::Axis;
+  model::trajectory::GcodeSourceSpec g;
+  g.axis = b.axis == "y" ? Axis::y : b.axis == "z" ? Axis::z : Axis::x;
+  g.quantity = b.quantity == "velocity" ? model::trajectory::Quantity::velocity
+                                        : model::trajectory::Quantity::position;
+  g.feed = {b.acceleration, b.rapid};
+  g.travel_min_m = b.travel_min;
+  g.travel_max_m = b.travel_max;
+  return g;
+}
+
 std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::DisturbanceBinding& b) {
   using scenario::SourceKind;
   const double h = plant_.sample_time_s();
@@ -167,15 +190,20 @@ std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::Distu
       return std::make_unique<model::RandomSource>(r, h);
     }
     case SourceKind::float32_file:
+      require_file(file, b);
       return std::make_unique<model::RecordedSource>(model::load_float32_source(file, window, h));
     case SourceKind::csv_column: {
       model::CsvColumn column = b.column;
       if (!b.column.empty() && b.column.find_first_not_of("0123456789") == std::string::npos) {
         column = static_cast<std::size_t>(std::stoul(b.column));
       }
+      require_file(file, b);
       return std::make_unique<model::RecordedSource>(
           model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h));
     }
+    case SourceKind::gcode:
+      return std::make_unique<model::RecordedSource>(
+          model::trajectory::load_gcode_source(file, gcode_spec(b), h));
   }
   return nullptr;
 }

@@ -31,6 +31,7 @@ class Parser : private YamlReader {
   std::optional<RegisterBinding> register_binding(const YAML::Node& key, const YAML::Node& value);
   void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
   void source_fields(const YAML::Node& v, DisturbanceBinding& d);
+  void gcode_fields(const YAML::Node& v, DisturbanceBinding& d, const std::string& context);
   std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
   void events(const YAML::Node& n, std::vector<Event>& out);
   void actions(const YAML::Node& e, Event& ev);
@@ -242,13 +243,13 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
   };
   const auto source = v["source"];
   if (!source) {
-    error(v, context + " needs 'source': constant, pulse, random, float32 or csv");
+    error(v, context + " needs 'source': constant, pulse, random, float32, csv or gcode");
     return;
   }
   choose<SourceKind>(source, "disturbance source",
                      {{"constant", SourceKind::constant}, {"pulse", SourceKind::pulse},
                       {"random", SourceKind::random}, {"float32", SourceKind::float32_file},
-                      {"csv", SourceKind::csv_column}},
+                      {"csv", SourceKind::csv_column}, {"gcode", SourceKind::gcode}},
                      d.kind);
   static const std::vector<std::string> common = {"source", "scale"};
   std::vector<std::string> allowed = common;
@@ -259,11 +260,15 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
       allowed.insert(allowed.end(), {"distribution", "mean", "min", "max", "std", "stream"});
       break;
     case SourceKind::float32_file:
-      allowed.insert(allowed.end(), {"file", "start_sample", "count", "end"});
+      allowed.insert(allowed.end(), {"file", "start_sample", "count", "end", "made_by"});
       break;
     case SourceKind::csv_column:
       allowed.insert(allowed.end(), {"file", "column", "header", "delimiter", "decimal",
-                                     "start_sample", "count", "end"});
+                                     "start_sample", "count", "end", "made_by"});
+      break;
+    case SourceKind::gcode:
+      allowed.insert(allowed.end(), {"file", "axis", "quantity", "travel_min", "travel_max",
+                                     "acceleration", "rapid"});
       break;
   }
   check_fields(v, allowed, context);
@@ -284,7 +289,11 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
                         d.distribution);
   }
   if (const auto f = v["file"]) d.file = scalar(f, "file of " + context).value_or("");
-  if ((d.kind == SourceKind::float32_file || d.kind == SourceKind::csv_column) && d.file.empty()) {
+  if (const auto m = v["made_by"]) d.made_by = scalar(m, "made_by of " + context).value_or("");
+  if (d.kind == SourceKind::gcode) gcode_fields(v, d, context);
+  if ((d.kind == SourceKind::float32_file || d.kind == SourceKind::csv_column ||
+       d.kind == SourceKind::gcode) &&
+      d.file.empty()) {
     error(v, context + " needs 'file'");
   }
   if (const auto c = v["column"]) d.column = scalar(c, "column of " + context).value_or("");
@@ -297,6 +306,30 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
   if (const auto e = v["end"]) {
     choose<bool>(e, "end of record", {{"repeat", false}, {"hold", true}}, d.hold_last);
   }
+}
+
+// `source: gcode`: which axis and quantity of the trajectory, its travel and feed settings.
+void Parser::gcode_fields(const YAML::Node& v, DisturbanceBinding& d, const std::string& context) {
+  if (const auto a = v["axis"]) {
+    choose<std::string>(a, "axis of " + context, {{"x", "x"}, {"y", "y"}, {"z", "z"}}, d.axis);
+  } else {
+    error(v, context + " needs 'axis': x, y or z");
+  }
+  if (const auto q = v["quantity"]) {
+    choose<std::string>(q, "quantity of " + context,
+                        {{"position", "position"}, {"velocity", "velocity"}}, d.quantity);
+  }
+  auto positive = [&](const char* field, double& out) {
+    if (const auto f = v[field]) {
+      out = number(f, std::string(field) + " of " + context).value_or(out);
+      if (!(out > 0.0) || !std::isfinite(out)) error(f, std::string(field) + " of " + context + " must be positive");
+    }
+  };
+  positive("acceleration", d.acceleration);
+  positive("rapid", d.rapid);
+  if (const auto f = v["travel_min"]) d.travel_min = number(f, "travel_min of " + context).value_or(d.travel_min);
+  if (const auto f = v["travel_max"]) d.travel_max = number(f, "travel_max of " + context).value_or(d.travel_max);
+  if (!(d.travel_min < d.travel_max)) error(v, context + ": travel_min must be below travel_max");
 }
 
 void Parser::disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out) {

@@ -64,7 +64,7 @@ struct LinkSpec {
   std::vector<RegisterBinding> registers;
 };
 
-enum class SourceKind { constant, pulse, random, float32_file, csv_column };
+enum class SourceKind { constant, pulse, random, float32_file, csv_column, gcode };
 
 struct DisturbanceBinding {
   VariableRef variable;
@@ -86,6 +86,13 @@ struct DisturbanceBinding {
   std::int64_t count = 0;  // 0: all
   bool hold_last = false;  // else repeat
   double scale = 1.0;      // every source's value is multiplied by this
+  std::string made_by;     // float32, csv: the command that makes a missing file, for the error
+  std::string axis = "x";              // gcode: x, y or z
+  std::string quantity = "position";   // gcode: position (m) or velocity (m/s)
+  double travel_min = -std::numeric_limits<double>::infinity();  // gcode: the axis's travel [m]
+  double travel_max = std::numeric_limits<double>::infinity();
+  double acceleration = 0.5;  // gcode: along the path [m/s^2]
+  double rapid = 0.1;         // gcode: G0 speed [m/s]
 };
 
 enum class Comparison { less, less_equal, greater, greater_equal, equal, not_equal };
