@@ -139,14 +139,19 @@ void Resolver::registers(ResolvedScenario& r) {
   }
 }
 
-// A recorded file that is not there: the error says so, with the command that
-// makes it when the scenario names one (`made_by`).
-void require_file(const std::filesystem::path& file, const scenario::DisturbanceBinding& b) {
-  std::error_code error;
-  if (std::filesystem::is_regular_file(file, error)) return;
-  std::string message = "file '" + file.string() + "' does not exist";
-  if (!b.made_by.empty()) message += "; make it with: " + b.made_by;
-  throw Error(ErrorCode::invalid_argument, message);
+// A recorded file that is not there: the loader's error, with the command
+// that makes the file when the scenario names one (`made_by`).
+template <class Load>
+std::unique_ptr<model::DisturbanceSource> load_recorded(const std::filesystem::path& file,
+                                                        const scenario::DisturbanceBinding& b,
+                                                        Load load) {
+  try {
+    return std::make_unique<model::RecordedSource>(load());
+  } catch (const Error& e) {
+    std::error_code error;
+    if (b.made_by.empty() || std::filesystem::exists(file, error)) throw;
+    throw Error(e.code(), std::string(e.what()) + "; make it with: " + b.made_by);
+  }
 }
 
 model::trajectory::GcodeSourceSpec gcode_spec(const scenario::DisturbanceBinding& b) {
@@ -190,16 +195,15 @@ std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::Distu
       return std::make_unique<model::RandomSource>(r, h);
     }
     case SourceKind::float32_file:
-      require_file(file, b);
-      return std::make_unique<model::RecordedSource>(model::load_float32_source(file, window, h));
+      return load_recorded(file, b, [&] { return model::load_float32_source(file, window, h); });
     case SourceKind::csv_column: {
       model::CsvColumn column = b.column;
       if (!b.column.empty() && b.column.find_first_not_of("0123456789") == std::string::npos) {
         column = static_cast<std::size_t>(std::stoul(b.column));
       }
-      require_file(file, b);
-      return std::make_unique<model::RecordedSource>(
-          model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h));
+      return load_recorded(file, b, [&] {
+        return model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h);
+      });
     }
     case SourceKind::gcode:
       return std::make_unique<model::RecordedSource>(
