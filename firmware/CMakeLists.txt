@@ -30,11 +30,15 @@ target_link_libraries(cadmus_reference_controller PRIVATE cadmus_fw_linux cadmus
 set_target_properties(cadmus_reference_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
+# The antenna's reference controller: a course project's loop over Protoc16.
+add_executable(antenna_controller examples/antenna_controller.c)
+target_link_libraries(antenna_controller PRIVATE cadmus_fw_linux cadmus_warnings m)
+set_target_properties(antenna_controller PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+
 # The 3-axis CNC scenario's controller (scenarios/cnc): PID with feed-forward per axis.
 add_executable(cadmus_cnc_axis_controller examples/cnc_axis_controller.c)
-find_library(CADMUS_MATH_LIBRARY m)
-target_link_libraries(cadmus_cnc_axis_controller PRIVATE cadmus_fw_linux cadmus_warnings
-  $<$<BOOL:${CADMUS_MATH_LIBRARY}>:${CADMUS_MATH_LIBRARY}>)
+target_link_libraries(cadmus_cnc_axis_controller PRIVATE cadmus_fw_linux cadmus_warnings m)
 set_target_properties(cadmus_cnc_axis_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
