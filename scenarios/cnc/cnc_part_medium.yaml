@@ -51,6 +51,17 @@ record:
               motor_error_x, motor_error_y, motor_error_z, torque_x, torque_y, torque_z,
               cut_x, cut_y, cut_z]
 
+score:              # table (cart) and motor position errors over the whole run
+  rms_error_x: {rms: error_x, unit: m}
+  max_error_x: {max_abs: error_x, unit: m}
+  rms_motor_error_x: {rms: motor_error_x, unit: m}
+  rms_error_y: {rms: error_y, unit: m}
+  max_error_y: {max_abs: error_y, unit: m}
+  rms_motor_error_y: {rms: motor_error_y, unit: m}
+  rms_error_z: {rms: error_z, unit: m}
+  max_error_z: {max_abs: error_z, unit: m}
+  rms_motor_error_z: {rms: motor_error_z, unit: m}
+
 controller:
   command: [cadmus_cnc_axis_controller, --serial, "{device}"]
   exit_timeout: 5
