@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Position-error table of the CNC sample part (scenarios/cnc/README.md).
 
-Runs cnc_part_{light,medium,heavy}.yaml with backlash off (--set backlash=0) and on
+Runs scenario_part_{light,medium,heavy}.yaml with backlash off (--set backlash=0) and on
 (the plant's 20 um), six lockstep runs over a pty with cadmus_cnc_axis_controller,
 reads each run's CSV back and prints, per axis, the RMS and largest |error| of the
 table (cart) and of the motor (at the nut), in micrometres, over the whole run.
@@ -68,7 +68,7 @@ def main():
         for load in LOADS:
             name = f"{load}_backlash_{'on' if backlash_on else 'off'}"
             csv = out_dir / f"cnc_part_{name}.csv"
-            run(cadmus, HERE / f"cnc_part_{load}.yaml", backlash_on, csv)
+            run(cadmus, HERE / f"scenario_part_{load}.yaml", backlash_on, csv)
             results[name] = errors_um(csv)
 
     print("| backlash | load | " + " | ".join(f"table {a} RMS / max" for a in AXES) + " | "

@@ -10,7 +10,7 @@ set(cnc_src ${PROJECT_SOURCE_DIR}/scenarios/cnc)
 file(MAKE_DIRECTORY ${cnc_out})
 
 add_test(NAME cnc_prepare
-  COMMAND ${CMAKE_COMMAND} -E copy ${cnc_src}/cnc_3axis.yaml ${cnc_src}/cnc_part_heavy.yaml
+  COMMAND ${CMAKE_COMMAND} -E copy ${cnc_src}/cnc_3axis.yaml ${cnc_src}/scenario_part_heavy.yaml
           ${cnc_src}/sample_part.ngc ${cnc_out})
 set_tests_properties(cnc_prepare PROPERTIES FIXTURES_SETUP cnc_prepare LABELS integration)
 add_test(NAME cnc_cutting_forces
@@ -19,7 +19,7 @@ set_tests_properties(cnc_cutting_forces PROPERTIES FIXTURES_REQUIRED cnc_prepare
   FIXTURES_SETUP cnc_forces LABELS integration)
 
 add_test(NAME cnc_part_heavy_run
-  COMMAND $<TARGET_FILE:cadmus> run cnc_part_heavy.yaml --record ${cnc_out}/heavy_backlash_on.csv
+  COMMAND $<TARGET_FILE:cadmus> run scenario_part_heavy.yaml --record ${cnc_out}/heavy_backlash_on.csv
   WORKING_DIRECTORY ${cnc_out})
 set_tests_properties(cnc_part_heavy_run PROPERTIES FIXTURES_REQUIRED cnc_forces
   FIXTURES_SETUP cnc_run ENVIRONMENT CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache

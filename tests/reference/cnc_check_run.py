@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks a recorded run of scenarios/cnc/cnc_part_heavy.yaml (backlash on) against
+"""Checks a recorded run of scenarios/cnc/scenario_part_heavy.yaml (backlash on) against
 references that do not come from Cadmus:
 
 1. The references x_ref, y_ref, z_ref against this file's own reading of
