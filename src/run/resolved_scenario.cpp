@@ -11,6 +11,7 @@
 #include "cadmus/model/disturbance/function_source.hpp"
 #include "cadmus/model/disturbance/pulse_train.hpp"
 #include "cadmus/model/disturbance/random_source.hpp"
+#include "cadmus/model/trajectory/gcode_source.hpp"
 #include "plantdef/names.hpp"
 
 namespace cadmus::run {
@@ -148,6 +149,33 @@ void Resolver::registers(ResolvedScenario& r) {
   }
 }
 
+// A recorded file that is not there: the loader's error, with the command
+// that makes the file when the scenario names one (`made_by`).
+template <class Load>
+std::unique_ptr<model::DisturbanceSource> load_recorded(const std::filesystem::path& file,
+                                                        const scenario::DisturbanceBinding& b,
+                                                        Load load) {
+  try {
+    return std::make_unique<model::RecordedSource>(load());
+  } catch (const Error& e) {
+    std::error_code error;
+    if (b.made_by.empty() || std::filesystem::exists(file, error)) throw;
+    throw Error(e.code(), std::string(e.what()) + "; make it with: " + b.made_by);
+  }
+}
+
+model::trajectory::GcodeSourceSpec gcode_spec(const scenario::DisturbanceBinding& b) {
+  using model::trajectory::Axis;
+  model::trajectory::GcodeSourceSpec g;
+  g.axis = b.axis == "y" ? Axis::y : b.axis == "z" ? Axis::z : Axis::x;
+  g.quantity = b.quantity == "velocity" ? model::trajectory::Quantity::velocity
+                                        : model::trajectory::Quantity::position;
+  g.feed = {b.acceleration, b.rapid};
+  g.travel_min_m = b.travel_min;
+  g.travel_max_m = b.travel_max;
+  return g;
+}
+
 std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::DisturbanceBinding& b) {
   using scenario::SourceKind;
   const double h = plant_.sample_time_s();
@@ -177,15 +205,19 @@ std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::Distu
       return std::make_unique<model::RandomSource>(r, h);
     }
     case SourceKind::float32_file:
-      return std::make_unique<model::RecordedSource>(model::load_float32_source(file, window, h));
+      return load_recorded(file, b, [&] { return model::load_float32_source(file, window, h); });
     case SourceKind::csv_column: {
       model::CsvColumn column = b.column;
       if (!b.column.empty() && b.column.find_first_not_of("0123456789") == std::string::npos) {
         column = static_cast<std::size_t>(std::stoul(b.column));
       }
-      return std::make_unique<model::RecordedSource>(
-          model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h));
+      return load_recorded(file, b, [&] {
+        return model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h);
+      });
     }
+    case SourceKind::gcode:
+      return std::make_unique<model::RecordedSource>(
+          model::trajectory::load_gcode_source(file, gcode_spec(b), h));
   }
   return nullptr;
 }
