@@ -40,9 +40,9 @@ foreach(law sliding_mode hysteresis)
 endforeach()
 
 # The antenna's reference controller: a course project's loop over Protoc16.
-add_executable(antenna_controller examples/antenna_controller.c)
-target_link_libraries(antenna_controller PRIVATE cadmus_fw_linux cadmus_warnings m)
-set_target_properties(antenna_controller PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+add_executable(cadmus_antenna_controller examples/antenna_controller.c)
+target_link_libraries(cadmus_antenna_controller PRIVATE cadmus_fw_linux cadmus_warnings m)
+set_target_properties(cadmus_antenna_controller PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
   C_EXTENSIONS OFF)
 
 # The 3-axis CNC scenario's controller (scenarios/cnc): PID with feed-forward per axis.

@@ -22,7 +22,7 @@
  *   4      signal strength: unsigned, 1e-3 V
  *   10, 11 azimuth, elevation motor torque command: signed, 1e-3 N m
  *
- * usage: antenna_controller --serial DEVICE [--period S] [--baud B] [--no-feedforward]
+ * usage: cadmus_antenna_controller --serial DEVICE [--period S] [--baud B] [--no-feedforward]
  * It ends when the line hangs up (the run is over) and prints how many periods it ran. */
 #include <errno.h>
 #include <math.h>
@@ -140,16 +140,16 @@ int main(int argc, char** argv) {
     else if (strcmp(argv[i], "--baud") == 0 && i + 1 < argc) baud = atol(argv[++i]);
     else if (strcmp(argv[i], "--no-feedforward") == 0) feedforward = 0;
     else {
-      fprintf(stderr, "usage: antenna_controller --serial DEVICE [--period S] [--baud B] [--no-feedforward]\n");
+      fprintf(stderr, "usage: cadmus_antenna_controller --serial DEVICE [--period S] [--baud B] [--no-feedforward]\n");
       return 2;
     }
   }
   if (device == NULL || !(period >= 0.001 && period <= 0.1)) {
-    fprintf(stderr, "antenna_controller: --serial DEVICE is required, --period in [0.001, 0.1] s\n");
+    fprintf(stderr, "cadmus_antenna_controller: --serial DEVICE is required, --period in [0.001, 0.1] s\n");
     return 2;
   }
   if (cadmus_linux_serial_open(&port, device, (uint32_t)baud, 'n', 1) != 0) {
-    fprintf(stderr, "antenna_controller: cannot open %s: %s\n", device, strerror(errno));
+    fprintf(stderr, "cadmus_antenna_controller: cannot open %s: %s\n", device, strerror(errno));
     return 3;
   }
   link.hal = cadmus_linux_serial_hal(&port);
@@ -178,6 +178,6 @@ int main(int argc, char** argv) {
     ++periods;
   }
   cadmus_linux_serial_close(&port);
-  printf("antenna_controller: %lu periods\n", periods);
+  printf("cadmus_antenna_controller: %lu periods\n", periods);
   return periods > 0 ? 0 : 1;
 }

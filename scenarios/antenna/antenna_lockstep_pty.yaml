@@ -32,4 +32,4 @@ score:
   peak_torque_el: {max_abs: motor_torque_el, unit: N m}
   mean_wind: {mean: wind_speed, unit: m/s}
 controller:
-  command: [antenna_controller, --serial, "{device}", --period, "0.005"]
+  command: [cadmus_antenna_controller, --serial, "{device}", --period, "0.005"]
