@@ -23,3 +23,11 @@ set_tests_properties(browser_monitor PROPERTIES
   LABELS browser
   TIMEOUT 300
   ENVIRONMENT "CADMUS_FIXTURE=$<TARGET_FILE:monitor_fixture>;CADMUS_PLANT_YAML=${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml;CADMUS_PLANT_CACHE=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_WEB_ROOT=${CADMUS_WEB_ROOT};CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out}")
+
+# The antenna demo (`make run`) with the real controller over a pty, watched in Chromium.
+add_test(NAME browser_antenna_demo
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/antenna.test.mjs)
+set_tests_properties(browser_antenna_demo PROPERTIES
+  LABELS "browser;slow"
+  TIMEOUT 300
+  ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_ANTENNA_SCENARIO=${PROJECT_SOURCE_DIR}/scenarios/antenna/antenna_lockstep_pty.yaml;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")

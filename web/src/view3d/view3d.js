@@ -31,7 +31,7 @@ export class View3D {
       new ResizeObserver(() => this.resize()).observe(elements.view);
     }
     elements.kind.replaceChildren(...definitions.map((d) => new Option(d.label, d.name)));
-    elements.kind.value = definitions.some((d) => d.name === settings.view3d.kind) ? settings.view3d.kind : definitions[0].name;
+    elements.kind.value = this.initialKind();
     elements.kind.addEventListener('change', () => {
       settings.view3d.kind = elements.kind.value;
       onChange();
@@ -43,6 +43,16 @@ export class View3D {
       requestAnimationFrame(frame);
     };
     requestAnimationFrame(frame);
+  }
+
+  // The view chosen last time if this run has any of its values, else the view
+  // with the most of its values in this run: the CNC run opens on the machine,
+  // the antenna run on the dish.
+  initialKind() {
+    const present = (d) => d.bindings.filter((b) => this.columns.some((c) => c.name === b.variable)).length;
+    const saved = this.definitions.find((d) => d.name === this.settings.view3d.kind);
+    if (saved && present(saved) > 0) return saved.name;
+    return this.definitions.reduce((best, d) => (present(d) > present(best) ? d : best)).name;
   }
 
   bindingsOf(name) {

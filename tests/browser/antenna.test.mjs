@@ -1,0 +1,81 @@
+// The antenna demo as `make run` shows it, in headless Chromium: `cadmus run` on the
+// antenna scenario with its reference controller over a pty, paced, serving the monitor.
+// The page must open on the antenna's 3D view with every value it binds present in the
+// run, plot the signal strength as the controller locks on, and the run must finish by
+// itself (the satellite sets). A screenshot lands in CADMUS_BROWSER_OUT. Every wait is
+// bounded. Run by ctest (tests/integration/monitor.cmake).
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { createRequire } from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+import { test } from 'node:test';
+
+function setting(name) {
+  const value = process.env[name];
+  if (!value) throw new Error(`${name} is not set: run this test through ctest`);
+  return value;
+}
+
+const require = createRequire(path.join(setting('CADMUS_NODE_MODULES'), 'index.js'));
+const { chromium } = require('playwright-core');
+const chromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--enable-unsafe-swiftshader'];
+
+test('the antenna demo: the monitor shows the pass, the run finishes on the set', { timeout: 280_000 }, async (t) => {
+  const out = setting('CADMUS_BROWSER_OUT');
+  // Pace 6: the 155 s pass takes about 26 s of wall time, long enough to look at.
+  const child = spawn(setting('CADMUS_EXE'),
+    ['run', setting('CADMUS_ANTENNA_SCENARIO'), '--monitor', '--pace', '6', '--record', path.join(out, 'antenna.csv')],
+    { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  child.stdout.on('data', (c) => { output += c; });
+  child.stderr.on('data', (c) => { output += c; });
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
+  let context;
+  t.after(async () => {
+    await context?.close().catch(() => {});
+    if (child.exitCode === null) child.kill('SIGTERM');
+    rmSync(profile, { recursive: true, force: true });
+  });
+  const url = await new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no monitor URL in 150 s:\n${output}`)), 150_000);
+    const poll = setInterval(() => {
+      const m = output.match(/monitor: (http:\/\/\S+)/);
+      if (m) {
+        clearTimeout(timer);
+        clearInterval(poll);
+        resolve(m[1]);
+      }
+    }, 50);
+    exited.then((code) => reject(new Error(`cadmus exited (${code}) before its URL:\n${output}`)));
+  });
+  context = await chromium.launchPersistentContext(profile, {
+    executablePath: setting('CADMUS_CHROMIUM'), headless: true, args: chromiumFlags,
+    viewport: { width: 1500, height: 950 },
+  });
+  const page = context.pages()[0] || (await context.newPage());
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(url);
+
+  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  assert.ok((await page.textContent('#plant-name')).startsWith('antenna'));
+  // The view is chosen from the run's variables, and every binding is there.
+  assert.equal(await page.inputValue('#view3d-kind'), 'antenna');
+  assert.equal((await page.textContent('#view3d-missing')).trim(), '');
+  // The controller locks on: the signal strength climbs to 10 V.
+  await page.waitForFunction(() => window.cadmusMonitor.latest('signal') > 9.5, null, { timeout: 60_000 });
+  // The wind blows and the satellite climbs while we watch.
+  await page.waitForFunction(() => window.cadmusMonitor.latest('theta_ref') > 0.3, null, { timeout: 60_000 });
+  await page.screenshot({ path: path.join(out, 'monitor-antenna.png'), fullPage: true });
+
+  const code = await Promise.race([exited, new Promise((r) => setTimeout(() => r('timeout'), 120_000))]);
+  assert.equal(code, 0, output);
+  assert.match(output, /run finished: finish condition 'satellite_set > 0' holds/);
+  assert.match(output, /mean_signal +9\.\d+ V/);
+  assert.deepEqual(problems, [], 'no script errors on the page');
+});
