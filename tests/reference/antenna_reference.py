@@ -1,0 +1,257 @@
+"""Independent reference for the antenna's two geared axes (SPEC section 4,
+docs/models/antenna.md "One geared axis" and "Elevation end stops"), written
+from those equations:
+
+    delta = theta_m - N theta,  tau = dead-zone law (play D, stiffness k at the motor)
+    J1 theta_m'' = T_m - tau - F_1,     J2 theta'' = N tau + T_stop - F_2
+    T_m = the command limited to 30 N m, the limit falling as 30 w_c/|w| above w_c
+    F   = T_c sgn(w) + b w outside the band |w| <= eps = 1.5 h_i T_c / J;
+          inside it the shaft is stuck (no motion at all) while its load is
+          below T_c, else it breaks away against T_c sgn(load)
+    once per sampling period, from the state at its start: a shaft in its band
+    with its load below T_c has its speed set to zero (SPEC: "decided from the
+    state at the start of the step").
+
+The wind is run at zero strength (no torque): this checks the mechanics.
+States per axis: motor angle, motor speed, antenna angle, antenna speed.
+"""
+import math
+
+import numpy as np
+
+from piecewise_dop853 import RTOL, integrate_piecewise
+
+N = 0.150 / 0.005
+K = 10.0                      # N m/rad at the motor
+STOP_K = 2500.0               # N m/rad
+LIMIT, CORNER = 30.0, 1200 * math.pi / 30
+INTERNAL_STEP = 1e-4          # sizes the bands; the solver's own step may differ
+ATOL = 1e-13                  # rad and rad/s: far below every error compared
+# 50 us, 1/250 of the contact mode's period (485 rad/s) and 1/500 of the
+# elevation stop's (192 rad/s); with it the rtol 1e-10 and 1e-12 solutions agree
+# to 1e-9 where without it a grazed flank could be missed by one of them.
+MAX_STEP = 5e-5
+
+# SPEC section 4's table: (total inertia, b2, T_c1, T_c2).
+TABLE = {"az": (0.00017, 0.0026, 0.1, 36.0), "el": (0.00015, 0.003, 0.1, 18.0)}
+
+
+STATES = ["psi_m", "omega_psi_m", "psi", "omega_psi", "theta_m", "omega_theta_m", "theta",
+          "omega_theta"]
+
+
+class Axis:
+    def __init__(self, name, backlash):
+        total, b2, tc1, tc2 = TABLE[name]
+        self.j1 = total / 2
+        self.j2 = self.j1 * N * N
+        self.b1, self.b2 = b2 * (N - 1) / N, b2
+        self.tc1, self.tc2 = tc1, tc2
+        self.eps1 = 1.5 * INTERNAL_STEP * tc1 / self.j1
+        self.eps2 = 1.5 * INTERNAL_STEP * tc2 / self.j2
+        self.half_gap = backlash / 2
+        self.has_stop = name == "el"
+
+
+# A mode per axis: envelope piece, saturation, mesh piece, stop piece, and
+# each shaft's friction regime (slide+, slide-, stuck, break+, break-).
+def limit_of(env, w):
+    return LIMIT if env == "flat" else LIMIT * CORNER / abs(w)
+
+
+def motor_torque(m, cmd, w):
+    return math.copysign(limit_of(m["env"], w), cmd) if m["sat"] else cmd
+
+
+def mesh_torque(m, ax, delta):
+    if m["mesh"] == "+":
+        return K * (delta - ax.half_gap)
+    if m["mesh"] == "-":
+        return K * (delta + ax.half_gap)
+    return 0.0
+
+
+def stop_torque(m, theta):
+    if m["stop"] == "low":
+        return -STOP_K * theta
+    if m["stop"] == "high":
+        return STOP_K * (math.pi - theta)
+    return 0.0
+
+
+def loads(m, ax, cmd, s):
+    tau = mesh_torque(m, ax, s[0] - N * s[2])
+    external = stop_torque(m, s[2]) if ax.has_stop else 0.0
+    return motor_torque(m, cmd, s[1]) - tau, N * tau + external
+
+
+def body_rates(regime, w, load, tc, b, j):
+    if regime == "stuck":
+        return 0.0, 0.0
+    if regime.startswith("break"):
+        return w, (load - (tc if regime == "break+" else -tc)) / j
+    return w, (load - (tc if regime == "slide+" else -tc) - b * w) / j
+
+
+def axis_rates(m, ax, cmd, s):
+    lm, la = loads(m, ax, cmd, s)
+    rm = body_rates(m["motor"], s[1], lm, ax.tc1, ax.b1, ax.j1)
+    ra = body_rates(m["antenna"], s[3], la, ax.tc2, ax.b2, ax.j2)
+    return [rm[0], rm[1], ra[0], ra[1]]
+
+
+def regime_from_state(w, load, eps, tc):
+    if abs(w) <= eps:
+        return ("stuck" if abs(load) < tc else ("break+" if load > 0 else "break-"))
+    return "slide+" if w > 0 else "slide-"
+
+
+def mode_from_state(ax, cmd, s):
+    m = {"env": "flat" if abs(s[1]) <= CORNER else "hyper"}
+    m["sat"] = abs(cmd) >= limit_of(m["env"], s[1])
+    delta = s[0] - N * s[2]
+    m["mesh"] = "+" if delta > ax.half_gap else ("-" if delta < -ax.half_gap else "gap")
+    m["stop"] = "low" if s[2] < 0 else ("high" if s[2] > math.pi else "in")
+    lm, la = loads(m, ax, cmd, s)
+    m["motor"] = regime_from_state(s[1], lm, ax.eps1, ax.tc1)
+    m["antenna"] = regime_from_state(s[3], la, ax.eps2, ax.tc2)
+    return m
+
+
+def hold_if_stuck(ax, cmd, s):
+    """Pre-solve, once per period: stuck shafts get exactly zero speed."""
+    m = mode_from_state(ax, cmd, s)
+    s = list(s)
+    if m["motor"] == "stuck":
+        s[1] = 0.0
+    if m["antenna"] == "stuck":
+        s[3] = 0.0
+    return s
+
+
+def axis_guards(m, ax, cmd, base):
+    """(g, direction, new mode as a function of the state) for one axis whose
+    states start at index `base` of the full state vector."""
+    out = []
+
+    def sub(y):
+        return y[base:base + 4]
+
+    def with_(key, value):
+        return lambda y: (dict(m, **{key: value}), y)
+
+    # Envelope: the corner speed, and the command meeting the falling limit.
+    # Guards are signed (w - w_c, not |w| - w_c): a step that takes |w| down
+    # and up again shows no sign change of |w| - w_c at its ends.
+    w = base + 1
+    if m["env"] == "flat":
+        out.append((lambda t, y: y[w] - CORNER, 1, with_("env", "hyper")))
+        out.append((lambda t, y: y[w] + CORNER, -1, with_("env", "hyper")))
+    else:
+        out.append((lambda t, y: abs(y[w]) - CORNER, -1, with_("env", "flat")))
+    out.append((lambda t, y: abs(cmd) - limit_of(m["env"], y[base + 1]),
+                -1 if m["sat"] else 1, with_("sat", not m["sat"])))
+    # Mesh flanks.
+    delta = lambda t, y: y[base] - N * y[base + 2]
+    if m["mesh"] == "gap":
+        out.append((lambda t, y: delta(t, y) - ax.half_gap, 1, with_("mesh", "+")))
+        out.append((lambda t, y: delta(t, y) + ax.half_gap, -1, with_("mesh", "-")))
+    elif m["mesh"] == "+":
+        out.append((lambda t, y: delta(t, y) - ax.half_gap, -1, with_("mesh", "gap")))
+    else:
+        out.append((lambda t, y: delta(t, y) + ax.half_gap, 1, with_("mesh", "gap")))
+    # Elevation end stops.
+    if ax.has_stop:
+        if m["stop"] == "in":
+            out.append((lambda t, y: y[base + 2], -1, with_("stop", "low")))
+            out.append((lambda t, y: y[base + 2] - math.pi, 1, with_("stop", "high")))
+        elif m["stop"] == "low":
+            out.append((lambda t, y: y[base + 2], 1, with_("stop", "in")))
+        else:
+            out.append((lambda t, y: y[base + 2] - math.pi, -1, with_("stop", "in")))
+    # Friction regimes of the two shafts.
+    for key, speed_index, load_index, eps, tc in (("motor", 1, 0, ax.eps1, ax.tc1),
+                                                  ("antenna", 3, 1, ax.eps2, ax.tc2)):
+        out.extend(regime_guards(m, key, ax, cmd, base, speed_index, load_index, eps, tc, sub))
+    return out
+
+
+def regime_guards(m, key, ax, cmd, base, speed_index, load_index, eps, tc, sub):
+    regime = m[key]
+    i = base + speed_index
+    load = lambda t, y: loads(m, ax, cmd, sub(y))[load_index]
+
+    def enter_band(y):
+        # The shaft reaches the band's edge: it stays there, stuck or breaking
+        # away, until the period ends (the speed sits exactly on the edge).
+        y = np.array(y)
+        y[i] = math.copysign(eps, y[i])
+        lo = loads(m, ax, cmd, sub(y))[load_index]
+        new = "stuck" if abs(lo) < tc else ("break+" if lo > 0 else "break-")
+        return dict(m, **{key: new}), y
+
+    def leave_band(y):
+        return dict(m, **{key: "slide+" if y[i] > 0 else "slide-"}), y
+
+    def break_away(y):
+        lo = loads(m, ax, cmd, sub(y))[load_index]
+        return dict(m, **{key: "break+" if lo > 0 else "break-"}), y
+
+    def stick(y):
+        return dict(m, **{key: "stuck"}), y
+
+    if regime == "slide+":
+        return [(lambda t, y: y[i] - eps, -1, enter_band)]
+    if regime == "slide-":
+        return [(lambda t, y: y[i] + eps, 1, enter_band)]
+    if regime == "stuck":
+        return [(lambda t, y: load(t, y) - tc, 1, break_away),
+                (lambda t, y: load(t, y) + tc, -1, break_away)]
+    leave = [(lambda t, y: y[i] - eps, 1, leave_band), (lambda t, y: y[i] + eps, -1, leave_band)]
+    if regime == "break+":
+        return leave + [(lambda t, y: load(t, y) - tc, -1, stick)]
+    return leave + [(lambda t, y: load(t, y) + tc, 1, stick)]
+
+
+def simulate(schedule, duration, period, initial=None, backlash=70e-6, rtol=RTOL,
+             max_step=MAX_STEP):
+    """schedule: [(t, {"torque_az": .., "torque_el": ..})], applied from the
+    first period starting at or after t; initial: {state name: value}, the
+    rest zero. Returns rows (t, 8 states) at every sampling instant and the
+    number of switches."""
+    axes = {"az": Axis("az", backlash), "el": Axis("el", backlash)}
+    inputs = {"torque_az": 0.0, "torque_el": 0.0}
+    y = np.array([(initial or {}).get(n, 0.0) for n in STATES])
+    rows = [(0.0, *y)]
+    switches = 0
+    pending = sorted(schedule, key=lambda e: e[0])
+    steps = round(duration / period)
+    for k in range(steps):
+        t0, t1 = k * period, (k + 1) * period
+        while pending and pending[0][0] <= t0 + 1e-12:
+            inputs.update(pending.pop(0)[1])
+        cmds = {"az": inputs["torque_az"], "el": inputs["torque_el"]}
+        y[0:4] = hold_if_stuck(axes["az"], cmds["az"], y[0:4])
+        y[4:8] = hold_if_stuck(axes["el"], cmds["el"], y[4:8])
+        modes = {a: mode_from_state(axes[a], cmds[a], y[b:b + 4]) for a, b in (("az", 0), ("el", 4))}
+        y, modes, n = integrate_piecewise(
+            lambda t, yy, ms: axis_rates(ms["az"], axes["az"], cmds["az"], yy[0:4]) +
+            axis_rates(ms["el"], axes["el"], cmds["el"], yy[4:8]),
+            lambda ms: with_axis(ms, "az", axis_guards(ms["az"], axes["az"], cmds["az"], 0)) +
+            with_axis(ms, "el", axis_guards(ms["el"], axes["el"], cmds["el"], 4)),
+            t0, t1, y, modes, ATOL, max_step, rtol)
+        switches += n
+        rows.append((t1, *y))
+    return rows, switches
+
+
+def with_axis(modes, axis, guards):
+    """Lifts one axis's transitions to the two-axis mode."""
+    def lift(transition):
+        def f(y):
+            m, y = transition(y)
+            return dict(modes, **{axis: m}), y
+        return f
+    return [(g, d, lift(tr)) for g, d, tr in guards]
+
+

@@ -1,0 +1,272 @@
+#!/usr/bin/python3
+"""Validates a Cadmus plant against an independent DOP853 solution of the
+same equations (docs/validation.md "How the bounds are derived"): runs the
+plant offline with open-loop inputs at its own solver step h and at h/2,
+h/4, h/8 (more substeps in the same sampling period, so that every
+once-per-period decision falls at the same instants and the equations do
+not change), integrates the equations with scipy (rtol 1e-10), and checks:
+
+- smooth runs (no switching instant: no contact change, no zero crossing of
+  a speed, no limit): RK4's global error is C h^4, so halving h divides it
+  by 16 (accepted 16/1.25 .. 16 x 1.25), and the h run's error is what the
+  two Cadmus runs alone predict by Richardson, |y_h - y_h/2| 16/15, to 25 %;
+- event runs (backlash contact and separation, stick and slip, the torque
+  limit, the elevation stop): a step across a jump of the right-hand side
+  is first order, so the error must fall at least as h^(1/2) over the three
+  halvings (RATIO_EVENTS), which also bounds the h run's error by
+  |y_h - y_h/8| 8^(1/2) / (8^(1/2) - 1) from the Cadmus runs alone.
+
+Usage: plant_validation.py antenna|cnc CADMUS_EXE SOURCE_DIR OUT_DIR
+Prints markdown tables; exit 1 if a bound fails.
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import antenna_reference  # noqa: E402
+import cnc_reference  # noqa: E402
+from piecewise_dop853 import read_columns, stats, write_columns  # noqa: E402
+
+SMOOTH_RATIO = (16 / 1.25, 16 * 1.25)
+RICHARDSON_SMOOTH = 16 / 15 * 1.25
+P_EVENTS = 0.5
+RATIO_EVENTS = 8 ** P_EVENTS
+RICHARDSON_EVENTS = RATIO_EVENTS / (RATIO_EVENTS - 1)
+# The reference is the rtol 1e-10 solution; its own error is taken as twice
+# its difference from an rtol 1e-12 solution of the same run with half the
+# largest step (with the same largest step the two can take the same steps).
+REF_RTOL, CHECK_RTOL = 1e-10, 1e-12
+
+
+def antenna_plant():
+    groups = [("azimuth motor angle", "psi_m", "rad"), ("azimuth motor speed", "omega_psi_m", "rad/s"),
+              ("azimuth", "psi", "rad"), ("azimuth rate", "omega_psi", "rad/s"),
+              ("elevation motor angle", "theta_m", "rad"),
+              ("elevation motor speed", "omega_theta_m", "rad/s"),
+              ("elevation", "theta", "rad"), ("elevation rate", "omega_theta", "rad/s")]
+    smooth = {
+        # No backlash, both axes already turning with relaxed springs and
+        # torques above friction: every shaft keeps sliding one way, the
+        # motors stay in the constant-torque part of the envelope.
+        "name": "smooth", "kind": "smooth", "duration": 0.2,
+        "parameters": {"wind_strength": 0.0, "backlash": 0.0},
+        "initial": {"omega_psi_m": 60.0, "omega_psi": 2.0, "theta": 0.5, "theta_m": 15.0,
+                    "omega_theta_m": 60.0, "omega_theta": 2.0},
+        "schedule": [(0.0, {"torque_az": 1.5, "torque_el": 1.0})],
+    }
+    events = {
+        # Azimuth: 1 N m winds the spring until the antenna breaks away and
+        # sticks again (stick-slip), zero lets both shafts stick, 25 N m runs
+        # the motor past 1200 rpm where the limit falls as w_c/|w| and cuts
+        # the command, -25 N m brakes through the play onto the other flank,
+        # 0.5 N m is below the antenna's break-away. Elevation: -3 N m drives
+        # it into the lower stop (theta < 0, 2500 N m/rad), 0 lets the stop
+        # throw it back, 2 N m lifts it. Both cross the 70 urad play at
+        # every reversal.
+        "name": "events", "kind": "events", "duration": 0.3,
+        "parameters": {"wind_strength": 0.0}, "initial": {},
+        "schedule": [(0.0, {"torque_az": 1.0, "torque_el": -3.0}),
+                     (0.05, {"torque_az": 0.0}),
+                     (0.08, {"torque_el": 0.0}),
+                     (0.10, {"torque_az": 25.0}),
+                     (0.12, {"torque_az": -25.0, "torque_el": 2.0}),
+                     (0.15, {"torque_az": 0.5}),
+                     (0.20, {"torque_el": -1.0}),
+                     (0.25, {"torque_az": -2.0, "torque_el": 0.0})],
+    }
+
+    def reference(run, rtol, step_fraction):
+        return antenna_reference.simulate(run["schedule"], run["duration"], 1e-3,
+                                          run["initial"],
+                                          run["parameters"].get("backlash", 70e-6), rtol,
+                                          antenna_reference.MAX_STEP * step_fraction)
+
+    return {"plant": "scenarios/antenna/antenna.yaml",
+            "substeps": ("\n  substeps: 10\n", lambda f: f"\n  substeps: {10 * f}\n"),
+            "h": 1e-4, "period": 1e-3, "states": antenna_reference.STATES, "groups": groups,
+            "runs": [smooth, events], "reference": reference}
+
+
+def cnc_plant():
+    groups = [(f"{a} {what}", f"{s}_{a}", unit) for a in "xyz"
+              for what, s, unit in (("screw angle", "theta", "rad"),
+                                    ("screw speed", "omega", "rad/s"),
+                                    ("table position", "pos", "m"),
+                                    ("table speed", "vel", "m/s"))]
+    travel = cnc_reference.TRAVEL
+    half_gap = cnc_reference.BACKLASH / 2
+    # Each table starts moving with its screw, the nut pressed on the front
+    # flank by about the force the steady acceleration needs (x 239 N,
+    # y 296 N, z 2817 N with the headstock's weight), so that the contact
+    # never opens and no speed reaches zero.
+    initial = {}
+    for axis, preload, speed in (("x", 2.4e-5, 20.0), ("y", 3.0e-5, 20.0), ("z", 2.8e-4, 20.0)):
+        initial.update({f"theta_{axis}": (half_gap + preload) / travel, f"omega_{axis}": speed,
+                        f"vel_{axis}": speed * travel})
+    smooth = {"name": "smooth", "kind": "smooth", "duration": 0.5, "parameters": {},
+              "initial": initial,
+              "schedule": [(0.0, {"torque_x": 3.0, "torque_y": 5.0, "torque_z": 10.0})]}
+    events = {
+        # x: 3 N m drives screw and table through the play into contact,
+        # -10 N m for 10 ms makes the screw leave the nut's flank and cross the
+        # play to the other, 3 N m takes it back, -6 N m reverses the axis (the
+        # table stops, sticks until the spring pulls past its 200 N, runs
+        # back), 0 lets it coast to rest. y: the same with its own numbers.
+        # z: 10 N m lifts the headstock (which first drops through the play
+        # onto the screw), 3 N m is less than the 4.27 N m its weight needs
+        # (it sinks, turning the screw back), 6 N m lies within the holding
+        # band 4.27 -+ 2.44 N m, so the axis comes to rest and sticks.
+        "name": "events", "kind": "events", "duration": 0.7, "parameters": {}, "initial": {},
+        "schedule": [(0.0, {"torque_x": 3.0, "torque_y": 5.0, "torque_z": 10.0}),
+                     (0.15, {"torque_x": -10.0, "torque_y": -20.0}),
+                     (0.16, {"torque_x": 3.0, "torque_y": 5.0}),
+                     (0.25, {"torque_z": 3.0}),
+                     (0.30, {"torque_x": -6.0, "torque_y": -8.0}),
+                     (0.45, {"torque_z": 6.0}),
+                     (0.50, {"torque_x": 0.0, "torque_y": 0.0})],
+    }
+
+    def reference(run, rtol, step_fraction):
+        return cnc_reference.simulate(run["schedule"], run["duration"], 1e-3, run["initial"],
+                                      rtol, cnc_reference.MAX_STEP * step_fraction)
+
+    return {"plant": "scenarios/cnc/cnc_3axis_backlash.yaml",
+            "substeps": ("step: 0.001\n", lambda f: f"step: 0.001\n  substeps: {f}\n"),
+            "h": 1e-3, "period": 1e-3, "states": cnc_reference.STATES, "groups": groups,
+            "runs": [smooth, events], "reference": reference}
+
+
+def write_variant(plant, source_dir, out_dir, factor):
+    """The plant file as it is, or with h divided by `factor` (more substeps)."""
+    with open(os.path.join(source_dir, plant["plant"])) as f:
+        text = f.read()
+    name = os.path.basename(plant["plant"])
+    if factor > 1:
+        old, new = plant["substeps"]
+        if text.count(old) != 1:
+            raise SystemExit(f"{plant['plant']}: expected one '{old.strip()}' in its solver "
+                             "block, to divide the step")
+        text = text.replace(old, new(factor))
+        text = re.sub(r"^name: (\S+)", rf"name: \1_h{factor}", text, count=1, flags=re.M)
+        name = name.replace(".yaml", f"_h{factor}.yaml")
+    path = os.path.join(out_dir, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def mapping(values):
+    return "{" + ", ".join(f"{k}: {v!r}" for k, v in values.items()) + "}"
+
+
+def write_scenario(run, plant_path, out_dir, tag):
+    lines = [f"plant: {os.path.basename(plant_path)}",
+             f"description: {run['name']} open-loop run for the validation against DOP853",
+             "clock: offline",
+             f"duration: {run['duration']}",
+             f"record: {{file: {os.path.join(out_dir, tag + '.csv')}}}"]
+    if run["parameters"]:
+        lines.append("parameters: " + mapping(run["parameters"]))
+    if run["initial"]:
+        lines.append("initial: " + mapping(run["initial"]))
+    lines.append("events:")
+    for t, values in run["schedule"]:
+        lines.append(f"  - {{at: {t!r}, set: {mapping(values)}, note: \"inputs\"}}")
+    path = os.path.join(out_dir, tag + "_scenario.yaml")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
+def run_cadmus(exe, scenario):
+    done = subprocess.run([exe, "run", scenario, "--offline", "--quiet"], capture_output=True,
+                          text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"cadmus run {scenario} failed ({done.returncode}):\n"
+                         f"{done.stdout}{done.stderr}")
+
+
+def validate(which, plant, run, exe, source_dir, out_dir):
+    factors = (1, 2) if run["kind"] == "smooth" else (1, 2, 4, 8)
+    cadmus = {}
+    for factor in factors:
+        path = write_variant(plant, source_dir, out_dir, factor)
+        tag = f"{which}_{run['name']}_h{factor}"
+        run_cadmus(exe, write_scenario(run, path, out_dir, tag))
+        cadmus[factor] = read_columns(os.path.join(out_dir, tag + ".csv"),
+                                      ["time_s"] + plant["states"])
+    names = ["time_s"] + plant["states"]
+    rows, switches = plant["reference"](run, REF_RTOL, 1.0)
+    write_columns(os.path.join(out_dir, f"{which}_{run['name']}_reference.csv"), names, rows)
+    ref = {n: np.array([r[i] for r in rows]) for i, n in enumerate(names)}
+    tighter, _ = plant["reference"](run, CHECK_RTOL, 0.5)
+    ref_error = {n: 2 * float(np.max(np.abs(np.array([r[i] for r in tighter]) - ref[n])))
+                 for i, n in enumerate(names)}
+    for factor, values in cadmus.items():
+        if len(values["time_s"]) != len(ref["time_s"]) or \
+                np.max(np.abs(values["time_s"] - ref["time_s"])) > 1e-9:
+            raise SystemExit(f"{which} {run['name']} h/{factor}: sample times differ")
+    return report(which, plant, run, cadmus, ref, ref_error, switches)
+
+
+def report(which, plant, run, cadmus, ref, ref_error, switches):
+    h = plant["h"]
+    last = max(cadmus)
+    smooth = run["kind"] == "smooth"
+    print(f"### {which}, {run['name']} run: {len(ref['time_s']) - 1} samples of "
+          f"{plant['period']} s, RK4 h = {h:g} s; the reference integrated "
+          f"{switches + len(ref['time_s']) - 1} smooth pieces\n")
+    head = "| quantity | RMS error at h | max error at h | bound | reference's error |"
+    head += " max error at h/2 | ratio | accepted |" if smooth else \
+        " max error at h/2, h/4, h/8 | ratio h : h/8 | accepted |"
+    print(head)
+    print("|---" * (head.count("|") - 1) + "|")
+    failed = []
+    for label, name, unit in plant["groups"]:
+        rms_h, max_h = stats(cadmus[1][name], ref[name])
+        errors = {f: stats(cadmus[f][name], ref[name])[1] for f in cadmus}
+        _, step_diff = stats(cadmus[1][name], cadmus[last][name])
+        floor = ref_error[name]
+        ratio = max_h / errors[last] if errors[last] > 0 else math.inf
+        if smooth:
+            bound = RICHARDSON_SMOOTH * step_diff + floor
+            low, high = SMOOTH_RATIO
+        else:
+            bound = RICHARDSON_EVENTS * step_diff + floor
+            low, high = RATIO_EVENTS, math.inf
+        # A ratio means something only where both errors stand above the
+        # reference's own.
+        resolvable = errors[last] > 10 * floor
+        finer = ", ".join(f"{errors[f]:.2e}" for f in sorted(cadmus) if f > 1)
+        accepted = f"{low:.1f}..{high:.0f}" if smooth else f">= {low:.2f}"
+        print(f"| {label} [{unit}] | {rms_h:.3e} | {max_h:.3e} | {bound:.2e} | {floor:.1e} | {finer} | "
+              f"{ratio:.1f} | {accepted}{'' if resolvable else ' (below the reference)'} |")
+        if max_h > bound:
+            failed.append(f"{which} {run['name']}, {label}: error {max_h:.3e} above its bound "
+                          f"{bound:.3e}")
+        if resolvable and not low <= ratio <= high:
+            failed.append(f"{which} {run['name']}, {label}: dividing h by {last} divided the "
+                          f"error by {ratio:.2f}, outside {accepted}")
+    print()
+    return failed
+
+
+def main():
+    which, exe, source_dir, out_dir = sys.argv[1:5]
+    plant = {"antenna": antenna_plant, "cnc": cnc_plant}[which]()
+    os.makedirs(out_dir, exist_ok=True)
+    failed = []
+    for run in plant["runs"]:
+        failed += validate(which, plant, run, exe, source_dir, out_dir)
+    for f in failed:
+        print("FAILED:", f)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
