@@ -78,16 +78,30 @@ def bisect(f, lo, hi):
     return 0.5 * (lo + hi)
 
 
-def main():
-    out = sys.argv[1]
-    os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
-    # Rise phase: at t = 0 the orbit crosses -1 degree upwards (u increasing).
+MEAN_MOTION = 2 * np.pi / PERIOD
+
+
+def rise_phase():
+    """u0: at t = 0 the orbit crosses -1 degree upwards (u increasing)."""
     us = np.linspace(0.0, 2 * np.pi, 7201)
     margin = np.array([angles(u, 0.0)[1] - RISE for u in us])
     k = np.nonzero((margin[:-1] < 0) & (margin[1:] >= 0))[0]
     assert len(k) == 1, "one rise per orbit"
-    u0 = bisect(lambda u: angles(u, 0.0)[1] - RISE, us[k[0]], us[k[0] + 1])
-    n = 2 * np.pi / PERIOD
+    return bisect(lambda u: angles(u, 0.0)[1] - RISE, us[k[0]], us[k[0] + 1])
+
+
+def rise_phase_tolerance(u0):
+    """How far two correct bisections for u0 may differ [rad]."""
+    du = 1e-6
+    slope = (angles(u0 + du, 0.0)[1] - angles(u0 - du, 0.0)[1]) / (2 * du)
+    return 2 * (16 * EPS * R / np.linalg.norm(relative(u0, 0.0))) / abs(slope)
+
+
+def main():
+    out = sys.argv[1]
+    os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
+    u0 = rise_phase()
+    n = MEAN_MOTION
 
     def pass_margin(t):
         return angles(u0 + n * t, t)[1] - RISE
@@ -101,10 +115,7 @@ def main():
     def tol_el(u, t):
         return 16 * EPS * R / np.linalg.norm(relative(u, t))
 
-    def slope_el_u(u, t, du=1e-6):
-        return (angles(u + du, t)[1] - angles(u - du, t)[1]) / (2 * du)
-
-    u_tol = 2 * tol_el(u0, 0.0) / abs(slope_el_u(u0, 0.0))
+    u_tol = rise_phase_tolerance(u0)
     dt = 1e-3
     set_slope = (pass_margin(t_set + dt) - pass_margin(t_set - dt)) / (2 * dt)
     t_tol = 2 * tol_el(u0 + n * t_set, t_set) / abs(set_slope)

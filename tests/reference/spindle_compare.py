@@ -8,7 +8,11 @@ Prints a markdown table of RMS and maximum differences; exit 1 if a bound fails.
 """
 import csv
 import math
+import os
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from piecewise_dop853 import stats  # noqa: E402
 
 H, J, B, RTOL = 1e-3, 0.07, 0.008, 1e-10
 EPS = 2.0 ** -52
@@ -19,11 +23,6 @@ def columns(path):
         rows = list(csv.DictReader(f))
     return ([float(r["time_s"]) for r in rows], [float(r["theta"]) for r in rows],
             [float(r["omega"]) for r in rows])
-
-
-def stats(a, b):
-    d = [x - y for x, y in zip(a, b)]
-    return math.sqrt(sum(v * v for v in d) / len(d)), max(abs(v) for v in d)
 
 
 def main():
