@@ -15,6 +15,7 @@ from those equations:
 The wind is run at zero strength (no torque): this checks the mechanics.
 States per axis: motor angle, motor speed, antenna angle, antenna speed.
 """
+import collections
 import math
 
 import numpy as np
@@ -223,7 +224,7 @@ def simulate(schedule, duration, period, initial=None, backlash=70e-6, rtol=RTOL
     inputs = {"torque_az": 0.0, "torque_el": 0.0}
     y = np.array([(initial or {}).get(n, 0.0) for n in STATES])
     rows = [(0.0, *y)]
-    switches = 0
+    switches = collections.Counter()
     pending = sorted(schedule, key=lambda e: e[0])
     steps = round(duration / period)
     for k in range(steps):

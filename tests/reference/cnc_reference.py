@@ -12,6 +12,7 @@ stiffness 1e7 N/m as in scenarios/cnc/cnc_3axis_backlash.yaml (the source
 gives none). F_cut = 0. States per axis: screw angle, screw speed, table
 position, table speed.
 """
+import collections
 import math
 
 import numpy as np
@@ -131,7 +132,7 @@ def simulate(schedule, duration, period=1e-3, initial=None, rtol=RTOL, max_step=
     inputs = {f"torque_{a}": 0.0 for a in AXES}
     y = np.array([(initial or {}).get(n, 0.0) for n in STATES])
     rows = [(0.0, *y)]
-    switches = 0
+    switches = collections.Counter()
     pending = sorted(schedule, key=lambda e: e[0])
     for k in range(round(duration / period)):
         t0, t1 = k * period, (k + 1) * period

@@ -10,6 +10,7 @@ smooth piece is integrated with its own right-hand side (the smooth
 extension of the current mode) and ended by a terminal event at the switch;
 the state there goes to the transition, which names the next mode.
 """
+import collections
 import csv
 import math
 
@@ -30,9 +31,10 @@ def integrate_piecewise(rhs, guards, t0, t1, y0, mode, atol, max_step, rtol=RTOL
 
     guards(mode) lists (g, direction, transition): a zero of g(t, y) crossed
     in `direction` ends the piece, and transition(y) returns (mode, y) to go
-    on with. Returns (y(t1), mode, switches)."""
+    on with. Modes are (nested) dicts. Returns (y(t1), mode, switches), the
+    switches a Counter of "key: old -> new"."""
     t, y = t0, np.asarray(y0, dtype=float)
-    switches = 0
+    switches = collections.Counter()
     while t < t1:
         listed = guards(mode)
         events = []
@@ -51,13 +53,25 @@ def integrate_piecewise(rhs, guards, t0, t1, y0, mode, atol, max_step, rtol=RTOL
         if sol.status == 1:
             j = next(i for i, te in enumerate(sol.t_events) if len(te))
             t = float(sol.t_events[j][0])
-            mode, y = listed[j][2](np.array(sol.y_events[j][0]))
-            switches += 1
-            if switches > MAX_SWITCHES_PER_CALL:
+            new_mode, y = listed[j][2](np.array(sol.y_events[j][0]))
+            switches.update(changes(mode, new_mode))
+            mode = new_mode
+            if sum(switches.values()) > MAX_SWITCHES_PER_CALL:
                 raise RuntimeError(f"more than {MAX_SWITCHES_PER_CALL} switches near t = {t}")
         else:
             t, y = t1, sol.y[:, -1]
     return y, mode, switches
+
+
+def changes(old, new, prefix=""):
+    """The keys whose values differ between two nested mode dicts."""
+    out = []
+    for key, value in new.items():
+        if isinstance(value, dict):
+            out += changes(old[key], value, f"{prefix}{key} ")
+        elif old[key] != value:
+            out.append(f"{prefix}{key}: {old[key]} -> {value}")
+    return out
 
 
 def read_columns(path, names):

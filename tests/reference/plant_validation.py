@@ -220,7 +220,10 @@ def report(which, plant, run, cadmus, ref, ref_error, switches):
     smooth = run["kind"] == "smooth"
     print(f"### {which}, {run['name']} run: {len(ref['time_s']) - 1} samples of "
           f"{plant['period']} s, RK4 h = {h:g} s; the reference integrated "
-          f"{switches + len(ref['time_s']) - 1} smooth pieces\n")
+          f"{sum(switches.values()) + len(ref['time_s']) - 1} smooth pieces\n")
+    if switches:
+        print("Switching instants the reference located: " +
+              "; ".join(f"{k} {n}" for k, n in sorted(switches.items())) + ".\n")
     head = "| quantity | RMS error at h | max error at h | bound | reference's error |"
     head += " max error at h/2 | ratio | accepted |" if smooth else \
         " max error at h/2, h/4, h/8 | ratio h : h/8 | accepted |"
