@@ -5,7 +5,8 @@ from those equations:
     delta = theta_m - N theta,  tau = dead-zone law (play D, stiffness k at the motor)
     J1 theta_m'' = T_m - tau - F_1,     J2 theta'' = N tau + T_stop - F_2
     T_m = the command limited to 30 N m, the limit falling as 30 w_c/|w| above w_c
-    F   = T_c sgn(w) + b w outside the band |w| <= eps = 1.5 h_i T_c / J;
+    F   = T_c sgn(w) + b w outside the band |w| <= eps = 1.5 h T_c / J (h the
+          solver's step: the band is sized by the step of the run compared);
           inside it the shaft is stuck (no motion at all) while its load is
           below T_c, else it breaks away against T_c sgn(load)
     once per sampling period, from the state at its start: a shaft in its band
@@ -26,7 +27,6 @@ N = 0.150 / 0.005
 K = 10.0                      # N m/rad at the motor
 STOP_K = 2500.0               # N m/rad
 LIMIT, CORNER = 30.0, 1200 * math.pi / 30
-INTERNAL_STEP = 1e-4          # sizes the bands; the solver's own step may differ
 ATOL = 1e-13                  # rad and rad/s: far below every error compared
 # 50 us, 1/250 of the contact mode's period (485 rad/s) and 1/500 of the
 # elevation stop's (192 rad/s); with it the rtol 1e-10 and 1e-12 solutions agree
@@ -42,14 +42,14 @@ STATES = ["psi_m", "omega_psi_m", "psi", "omega_psi", "theta_m", "omega_theta_m"
 
 
 class Axis:
-    def __init__(self, name, backlash):
+    def __init__(self, name, backlash, band_step):
         total, b2, tc1, tc2 = TABLE[name]
         self.j1 = total / 2
         self.j2 = self.j1 * N * N
         self.b1, self.b2 = b2 * (N - 1) / N, b2
         self.tc1, self.tc2 = tc1, tc2
-        self.eps1 = 1.5 * INTERNAL_STEP * tc1 / self.j1
-        self.eps2 = 1.5 * INTERNAL_STEP * tc2 / self.j2
+        self.eps1 = 1.5 * band_step * tc1 / self.j1
+        self.eps2 = 1.5 * band_step * tc2 / self.j2
         self.half_gap = backlash / 2
         self.has_stop = name == "el"
 
@@ -214,13 +214,14 @@ def regime_guards(m, key, ax, cmd, base, speed_index, load_index, eps, tc, sub):
     return leave + [(lambda t, y: load(t, y) + tc, 1, stick)]
 
 
-def simulate(schedule, duration, period, initial=None, backlash=70e-6, rtol=RTOL,
+def simulate(schedule, duration, period, band_step, initial=None, backlash=70e-6, rtol=RTOL,
              max_step=MAX_STEP):
     """schedule: [(t, {"torque_az": .., "torque_el": ..})], applied from the
-    first period starting at or after t; initial: {state name: value}, the
-    rest zero. Returns rows (t, 8 states) at every sampling instant and the
+    first period starting at or after t; band_step: the solver step h of
+    the run compared, which sizes the zero-speed bands; initial: {state
+    name: value}, the rest zero. Returns rows (t, 8 states) at every sampling instant and the
     number of switches."""
-    axes = {"az": Axis("az", backlash), "el": Axis("el", backlash)}
+    axes = {"az": Axis("az", backlash, band_step), "el": Axis("el", backlash, band_step)}
     inputs = {"torque_az": 0.0, "torque_el": 0.0}
     y = np.array([(initial or {}).get(n, 0.0) for n in STATES])
     rows = [(0.0, *y)]

@@ -1,20 +1,22 @@
 #!/usr/bin/python3
 """Validates a Cadmus plant against an independent DOP853 solution of the
-same equations (docs/validation.md "How the bounds are derived"): runs the
-plant offline with open-loop inputs at its own solver step h and at h/2,
-h/4, h/8 (more substeps in the same sampling period, so that every
-once-per-period decision falls at the same instants and the equations do
-not change), integrates the equations with scipy (rtol 1e-10), and checks:
+same equations (docs/validation.md): runs the plant file offline with
+open-loop inputs at its own solver step h and at h/2, h/4, h/8 (the
+scenario's `solver: {step, substeps}`: more substeps in the same sampling
+period, so that every once-per-period decision falls at the same instants),
+integrates the equations with scipy (rtol 1e-10) for each of those runs
+(the antenna's zero-speed bands are sized by the solver step), and checks:
 
 - smooth runs (no switching instant: no contact change, no zero crossing of
   a speed, no limit): RK4's global error is C h^4, so halving h divides it
   by 16 (accepted 16/1.25 .. 16 x 1.25), and the h run's error is what the
-  two Cadmus runs alone predict by Richardson, |y_h - y_h/2| 16/15, to 25 %;
+  two Cadmus runs alone predict by Richardson, |y_h - y_h/2| 16/15, to 25 %
+  (the bands, the one thing that changes with h, play no part there);
 - event runs (backlash contact and separation, stick and slip, the torque
   limit, the elevation stop): a step across a jump of the right-hand side
   is first order, so the error must fall at least as h^(1/2) over the three
-  halvings (RATIO_EVENTS), which also bounds the h run's error by
-  |y_h - y_h/8| 8^(1/2) / (8^(1/2) - 1) from the Cadmus runs alone.
+  halvings (RATIO_EVENTS); it is printed beside h |Delta a|, one such
+  step's error.
 
 Usage: plant_validation.py antenna|cnc CADMUS_EXE SOURCE_DIR OUT_DIR
 Prints markdown tables; exit 1 if a bound fails.
@@ -36,11 +38,29 @@ SMOOTH_RATIO = (16 / 1.25, 16 * 1.25)
 RICHARDSON_SMOOTH = 16 / 15 * 1.25
 P_EVENTS = 0.5
 RATIO_EVENTS = 8 ** P_EVENTS
-RICHARDSON_EVENTS = RATIO_EVENTS / (RATIO_EVENTS - 1)
 # The reference is the rtol 1e-10 solution; its own error is taken as twice
 # its difference from an rtol 1e-12 solution of the same run with half the
 # largest step (with the same largest step the two can take the same steps).
 REF_RTOL, CHECK_RTOL = 1e-10, 1e-12
+
+
+def antenna_jumps():
+    """|Delta a| = 2 T_c / J per speed: its friction changing sign, or sticking."""
+    out = {}
+    for axis, motor, antenna in (("az", "omega_psi_m", "omega_psi"),
+                                 ("el", "omega_theta_m", "omega_theta")):
+        a = antenna_reference.Axis(axis, 0.0, 1.0)
+        out[motor], out[antenna] = 2 * a.tc1 / a.j1, 2 * a.tc2 / a.j2
+    return out
+
+
+def cnc_jumps():
+    """|Delta a| = 2 T_f / J for a screw, 2 F_f / m for a table."""
+    out = {}
+    for axis, (mass, table_friction, inertia, screw_friction) in cnc_reference.TABLE.items():
+        out[f"omega_{axis}"] = 2 * screw_friction / inertia
+        out[f"vel_{axis}"] = 2 * table_friction / mass
+    return out
 
 
 def antenna_plant():
@@ -80,16 +100,16 @@ def antenna_plant():
                      (0.25, {"torque_az": -2.0, "torque_el": 0.0})],
     }
 
-    def reference(run, rtol, step_fraction):
-        return antenna_reference.simulate(run["schedule"], run["duration"], 1e-3,
+    def reference(run, h, rtol, step_fraction):
+        return antenna_reference.simulate(run["schedule"], run["duration"], 1e-3, h,
                                           run["initial"],
                                           run["parameters"].get("backlash", 70e-6), rtol,
                                           antenna_reference.MAX_STEP * step_fraction)
 
-    return {"plant": "scenarios/antenna/antenna.yaml",
-            "substeps": ("\n  substeps: 10\n", lambda f: f"\n  substeps: {10 * f}\n"),
-            "h": 1e-4, "period": 1e-3, "states": antenna_reference.STATES, "groups": groups,
-            "runs": [smooth, events], "reference": reference}
+    return {"plant": "scenarios/antenna/antenna.yaml", "substeps": 10, "h": 1e-4,
+            "period": 1e-3, "states": antenna_reference.STATES, "groups": groups,
+            "runs": [smooth, events], "reference": reference, "reference_uses_h": True,
+            "jumps": antenna_jumps()}
 
 
 def cnc_plant():
@@ -131,43 +151,25 @@ def cnc_plant():
                      (0.50, {"torque_x": 0.0, "torque_y": 0.0})],
     }
 
-    def reference(run, rtol, step_fraction):
+    def reference(run, h, rtol, step_fraction):
         return cnc_reference.simulate(run["schedule"], run["duration"], 1e-3, run["initial"],
                                       rtol, cnc_reference.MAX_STEP * step_fraction)
 
-    return {"plant": "scenarios/cnc/cnc_3axis_backlash.yaml",
-            "substeps": ("step: 0.001\n", lambda f: f"step: 0.001\n  substeps: {f}\n"),
-            "h": 1e-3, "period": 1e-3, "states": cnc_reference.STATES, "groups": groups,
-            "runs": [smooth, events], "reference": reference}
-
-
-def write_variant(plant, source_dir, out_dir, factor):
-    """The plant file as it is, or with h divided by `factor` (more substeps)."""
-    with open(os.path.join(source_dir, plant["plant"])) as f:
-        text = f.read()
-    name = os.path.basename(plant["plant"])
-    if factor > 1:
-        old, new = plant["substeps"]
-        if text.count(old) != 1:
-            raise SystemExit(f"{plant['plant']}: expected one '{old.strip()}' in its solver "
-                             "block, to divide the step")
-        text = text.replace(old, new(factor))
-        text = re.sub(r"^name: (\S+)", rf"name: \1_h{factor}", text, count=1, flags=re.M)
-        name = name.replace(".yaml", f"_h{factor}.yaml")
-    path = os.path.join(out_dir, name)
-    with open(path, "w") as f:
-        f.write(text)
-    return path
+    return {"plant": "scenarios/cnc/cnc_3axis_backlash.yaml", "substeps": 1, "h": 1e-3,
+            "period": 1e-3, "states": cnc_reference.STATES, "groups": groups,
+            "runs": [smooth, events], "reference": reference, "reference_uses_h": False,
+            "jumps": cnc_jumps()}
 
 
 def mapping(values):
     return "{" + ", ".join(f"{k}: {v!r}" for k, v in values.items()) + "}"
 
 
-def write_scenario(run, plant_path, out_dir, tag):
-    lines = [f"plant: {os.path.basename(plant_path)}",
+def write_scenario(run, plant_path, out_dir, tag, solver):
+    lines = [f"plant: {plant_path}",
              f"description: {run['name']} open-loop run for the validation against DOP853",
              "clock: offline",
+             f"solver: {mapping(solver)}",
              f"duration: {run['duration']}",
              f"record: {{file: {os.path.join(out_dir, tag + '.csv')}}}"]
     if run["parameters"]:
@@ -193,29 +195,37 @@ def run_cadmus(exe, scenario):
 
 def validate(which, plant, run, exe, source_dir, out_dir):
     factors = (1, 2) if run["kind"] == "smooth" else (1, 2, 4, 8)
-    cadmus = {}
-    for factor in factors:
-        path = write_variant(plant, source_dir, out_dir, factor)
-        tag = f"{which}_{run['name']}_h{factor}"
-        run_cadmus(exe, write_scenario(run, path, out_dir, tag))
-        cadmus[factor] = read_columns(os.path.join(out_dir, tag + ".csv"),
-                                      ["time_s"] + plant["states"])
     names = ["time_s"] + plant["states"]
-    rows, switches = plant["reference"](run, REF_RTOL, 1.0)
-    write_columns(os.path.join(out_dir, f"{which}_{run['name']}_reference.csv"), names, rows)
-    ref = {n: np.array([r[i] for r in rows]) for i, n in enumerate(names)}
-    tighter, _ = plant["reference"](run, CHECK_RTOL, 0.5)
-    ref_error = {n: 2 * float(np.max(np.abs(np.array([r[i] for r in tighter]) - ref[n])))
-                 for i, n in enumerate(names)}
-    for factor, values in cadmus.items():
+    plant_path = os.path.join(os.path.abspath(source_dir), plant["plant"])
+    cadmus, refs = {}, {}
+    for factor in factors:
+        tag = f"{which}_{run['name']}_h{factor}"
+        solver = {"step": plant["period"], "substeps": plant["substeps"] * factor}
+        run_cadmus(exe, write_scenario(run, plant_path, out_dir, tag, solver))
+        cadmus[factor] = read_columns(os.path.join(out_dir, tag + ".csv"), names)
+        h = plant["h"] / factor
+        if factor == 1 or plant["reference_uses_h"]:
+            rows, switches = plant["reference"](run, h, REF_RTOL, 1.0)
+            write_columns(os.path.join(out_dir, tag + "_reference.csv"), names, rows)
+            refs[factor] = ({n: np.array([r[i] for r in rows]) for i, n in enumerate(names)},
+                            switches)
+        else:
+            refs[factor] = refs[1]
+        if factor == 1:
+            tighter, _ = plant["reference"](run, h, CHECK_RTOL, 0.5)
+            ref_error = {n: 2 * float(np.max(np.abs(np.array([r[i] for r in tighter]) -
+                                                    refs[1][0][n])))
+                         for i, n in enumerate(names)}
+        values, ref = cadmus[factor], refs[factor][0]
         if len(values["time_s"]) != len(ref["time_s"]) or \
                 np.max(np.abs(values["time_s"] - ref["time_s"])) > 1e-9:
             raise SystemExit(f"{which} {run['name']} h/{factor}: sample times differ")
-    return report(which, plant, run, cadmus, ref, ref_error, switches)
+    return report(which, plant, run, cadmus, refs, ref_error)
 
 
-def report(which, plant, run, cadmus, ref, ref_error, switches):
+def report(which, plant, run, cadmus, refs, ref_error):
     h = plant["h"]
+    ref, switches = refs[1]
     last = max(cadmus)
     smooth = run["kind"] == "smooth"
     print(f"### {which}, {run['name']} run: {len(ref['time_s']) - 1} samples of "
@@ -224,34 +234,38 @@ def report(which, plant, run, cadmus, ref, ref_error, switches):
     if switches:
         print("Switching instants the reference located: " +
               "; ".join(f"{k} {n}" for k, n in sorted(switches.items())) + ".\n")
-    head = "| quantity | RMS error at h | max error at h | bound | reference's error |"
-    head += " max error at h/2 | ratio | accepted |" if smooth else \
-        " max error at h/2, h/4, h/8 | ratio h : h/8 | accepted |"
+    head = "| quantity | RMS error at h | max error at h |"
+    head += " bound | reference's error | max error at h/2 | ratio | accepted |" if smooth else \
+        " h \\|Delta a\\| | reference's error | max error at h/2, h/4, h/8 | ratio h : h/8 | accepted |"
     print(head)
-    print("|---" * (head.count("|") - 1) + "|")
+    print("|---" * (head.count("|") - head.count("\\|") - 1) + "|")
     failed = []
     for label, name, unit in plant["groups"]:
         rms_h, max_h = stats(cadmus[1][name], ref[name])
-        errors = {f: stats(cadmus[f][name], ref[name])[1] for f in cadmus}
-        _, step_diff = stats(cadmus[1][name], cadmus[last][name])
+        errors = {f: stats(cadmus[f][name], refs[f][0][name])[1] for f in cadmus}
         floor = ref_error[name]
         ratio = max_h / errors[last] if errors[last] > 0 else math.inf
         if smooth:
+            _, step_diff = stats(cadmus[1][name], cadmus[last][name])
             bound = RICHARDSON_SMOOTH * step_diff + floor
+            third = f"{bound:.2e}"
             low, high = SMOOTH_RATIO
+            accepted = f"{low:.1f}..{high:.0f}"
+            if max_h > bound:
+                failed.append(f"{which} {run['name']}, {label}: error {max_h:.3e} above its "
+                              f"bound {bound:.3e}")
         else:
-            bound = RICHARDSON_EVENTS * step_diff + floor
+            jump = plant["jumps"].get(name)
+            third = f"{h * jump:.2g}" if jump else ""
             low, high = RATIO_EVENTS, math.inf
+            accepted = f">= {low:.2f}"
         # A ratio means something only where both errors stand above the
         # reference's own.
         resolvable = errors[last] > 10 * floor
         finer = ", ".join(f"{errors[f]:.2e}" for f in sorted(cadmus) if f > 1)
-        accepted = f"{low:.1f}..{high:.0f}" if smooth else f">= {low:.2f}"
-        print(f"| {label} [{unit}] | {rms_h:.3e} | {max_h:.3e} | {bound:.2e} | {floor:.1e} | {finer} | "
-              f"{ratio:.1f} | {accepted}{'' if resolvable else ' (below the reference)'} |")
-        if max_h > bound:
-            failed.append(f"{which} {run['name']}, {label}: error {max_h:.3e} above its bound "
-                          f"{bound:.3e}")
+        print(f"| {label} [{unit}] | {rms_h:.3e} | {max_h:.3e} | {third} | {floor:.1e} | "
+              f"{finer} | {ratio:.1f} | {accepted}"
+              f"{'' if resolvable else ' (below the reference)'} |")
         if resolvable and not low <= ratio <= high:
             failed.append(f"{which} {run['name']}, {label}: dividing h by {last} divided the "
                           f"error by {ratio:.2f}, outside {accepted}")
