@@ -17,7 +17,6 @@ import os
 import subprocess
 import sys
 
-import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import antenna_satellite as sat  # noqa: E402

@@ -23,7 +23,6 @@ Prints markdown tables; exit 1 if a bound fails.
 """
 import math
 import os
-import re
 import subprocess
 import sys
 
