@@ -15,7 +15,7 @@ using plantdef::YamlReader;
 
 const std::vector<std::string> top_fields = {
     "plant", "description", "parameters", "initial", "inputs", "clock", "link", "registers",
-    "disturbances", "duration", "stop_when", "record", "seed", "events", "controller", "monitor",
+    "disturbances", "duration", "stop_when", "finish_when", "record", "seed", "events", "controller", "monitor",
     "solver", "score"};
 
 class Parser : private YamlReader {
@@ -30,9 +30,13 @@ class Parser : private YamlReader {
   void link(const YAML::Node& n, LinkSpec& l);
   void registers(const YAML::Node& n, LinkSpec& l);
   std::optional<RegisterBinding> register_binding(const YAML::Node& key, const YAML::Node& value);
+  void pwm_line(const YAML::Node& n, const std::string& context, link::RegisterSpec& spec);
+  void encoder(const YAML::Node& n, const std::string& context, RegisterBinding& r);
   void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
   void source_fields(const YAML::Node& v, DisturbanceBinding& d);
+  void gcode_fields(const YAML::Node& v, DisturbanceBinding& d, const std::string& context);
   std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
+  void conditions(const YAML::Node& n, const std::string& what, std::vector<Condition>& out);
   void events(const YAML::Node& n, std::vector<Event>& out);
   void actions(const YAML::Node& e, Event& ev);
   void record(const YAML::Node& n, RecordSpec& r);
@@ -199,7 +203,8 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
     error(value, context + " must be a mapping with direction, encoding and variable");
     return std::nullopt;
   }
-  check_fields(value, {"direction", "encoding", "offset", "scale", "variable", "encoder", "name"},
+  check_fields(value, {"direction", "encoding", "offset", "scale", "variable", "encoder", "pwm",
+                       "name"},
                context);
   if (const auto d = value["direction"]) {
     choose<Direction>(d, "direction", {{"command", Direction::command}, {"sensor", Direction::sensor}},
@@ -210,10 +215,11 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
   if (const auto e = value["encoding"]) {
     choose<Encoding>(e, "encoding",
                      {{"unsigned", Encoding::unsigned_offset}, {"signed", Encoding::signed_scaled},
-                      {"counter", Encoding::counter}, {"float32", Encoding::float32}},
+                      {"counter", Encoding::counter}, {"float32", Encoding::float32},
+                      {"pwm", Encoding::pwm}},
                      r.spec.encoding);
   } else {
-    error(key, context + " needs 'encoding': unsigned, signed, counter or float32");
+    error(key, context + " needs 'encoding': unsigned, signed, counter, float32 or pwm");
   }
   if (const auto o = value["offset"]) r.spec.offset = number(o, "offset of " + context).value_or(0.0);
   if (const auto s = value["scale"]) r.spec.scale = number(s, "scale of " + context).value_or(1.0);
@@ -222,19 +228,74 @@ std::optional<RegisterBinding> Parser::register_binding(const YAML::Node& key,
   } else {
     error(key, context + " needs 'variable', the plant variable it carries");
   }
-  if (const auto enc = value["encoder"]) {
-    if (expect_map(enc, "encoder of " + context)) {
-      check_fields(enc, {"pulses_per_rev"}, "encoder of " + context);
-      if (const auto p = enc["pulses_per_rev"]) {
-        r.encoder_pulses_per_rev = number(p, "pulses per revolution").value_or(0.0);
-        if (!(r.encoder_pulses_per_rev > 0.0)) error(p, "pulses per revolution must be positive");
-      } else {
-        error(enc, "encoder needs 'pulses_per_rev'");
-      }
-    }
+  if (const auto enc = value["encoder"]) encoder(enc, context, r);
+  if (const auto p = value["pwm"]) {
+    if (r.spec.encoding == Encoding::pwm) pwm_line(p, context, r.spec);
+    else error(p, context + ": 'pwm' settings apply to encoding pwm only");
+  } else if (r.spec.encoding == Encoding::pwm) {
+    error(key, context + " needs 'pwm: {clock_hz: ..., frequency_hz: ...}', its PWM line");
   }
   r.spec.name = value["name"] ? value["name"].Scalar() : r.variable.text();
   return r;
+}
+
+// `encoder: {pulses_per_rev: P}`: on a counter, the encoder's count (the run quantises
+// the angle); on a pwm sensor, its count difference per period (the register map runs
+// the emulator and the decoder).
+void Parser::encoder(const YAML::Node& enc, const std::string& context, RegisterBinding& r) {
+  if (!expect_map(enc, "encoder of " + context)) return;
+  check_fields(enc, {"pulses_per_rev"}, "encoder of " + context);
+  const auto p = enc["pulses_per_rev"];
+  if (!p) {
+    error(enc, "encoder needs 'pulses_per_rev'");
+    return;
+  }
+  const double pulses = number(p, "pulses per revolution").value_or(0.0);
+  if (!(pulses > 0.0)) {
+    error(p, "pulses per revolution must be positive");
+    return;
+  }
+  if (r.spec.encoding != Encoding::pwm) {
+    r.encoder_pulses_per_rev = pulses;
+    return;
+  }
+  if (r.spec.direction == Direction::command) error(enc, context + ": an encoder is a sensor");
+  if (pulses != std::floor(pulses) || pulses > 2147483648.0)
+    error(p, "pulses per revolution must be a whole number up to 2^31, got " + p.Scalar());
+  else
+    r.spec.encoder_pulses_per_rev = static_cast<std::int64_t>(pulses);
+}
+
+// `pwm: {clock_hz: C, frequency_hz: F, phase: f}`: one PWM period is C / F clock ticks,
+// which must be whole; the receiver's periods start f x period later (0 <= f < 1).
+void Parser::pwm_line(const YAML::Node& n, const std::string& context, link::RegisterSpec& spec) {
+  const std::string what = "pwm of " + context;
+  if (!expect_map(n, what)) return;
+  check_fields(n, {"clock_hz", "frequency_hz", "phase"}, what);
+  const auto clock = n["clock_hz"];
+  const auto frequency = n["frequency_hz"];
+  if (!clock || !frequency) {
+    error(n, what + " needs 'clock_hz' and 'frequency_hz'");
+    return;
+  }
+  const auto c = number(clock, "PWM clock");
+  const auto f = number(frequency, "PWM frequency");
+  if (!c || !f) return;
+  if (!(*c > 0.0) || !std::isfinite(*c)) return error(clock, "PWM clock must be a positive rate in Hz");
+  if (!(*f > 0.0) || !std::isfinite(*f)) return error(frequency, "PWM frequency must be a positive rate in Hz");
+  const double ticks = *c / *f;
+  if (ticks < 1.0 || ticks != std::floor(ticks) || ticks > 4503599627370496.0) {
+    error(frequency, "the PWM period clock_hz / frequency_hz = " + std::to_string(ticks) +
+                         " must be a whole number of clock ticks, at least 1");
+    return;
+  }
+  spec.pwm_period_ticks = static_cast<std::int64_t>(ticks);
+  if (const auto ph = n["phase"]) {
+    const double phase = number(ph, "PWM receiver phase").value_or(0.0);
+    if (!(phase >= 0.0 && phase < 1.0)) return error(ph, "PWM receiver phase must be in [0, 1) of a period");
+    spec.pwm_phase_ticks = static_cast<std::int64_t>(std::round(phase * ticks));
+    if (spec.pwm_phase_ticks >= spec.pwm_period_ticks) spec.pwm_phase_ticks = spec.pwm_period_ticks - 1;
+  }
 }
 
 void Parser::registers(const YAML::Node& n, LinkSpec& l) {
@@ -251,13 +312,13 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
   };
   const auto source = v["source"];
   if (!source) {
-    error(v, context + " needs 'source': constant, pulse, random, float32 or csv");
+    error(v, context + " needs 'source': constant, pulse, random, float32, csv or gcode");
     return;
   }
   choose<SourceKind>(source, "disturbance source",
                      {{"constant", SourceKind::constant}, {"pulse", SourceKind::pulse},
                       {"random", SourceKind::random}, {"float32", SourceKind::float32_file},
-                      {"csv", SourceKind::csv_column}},
+                      {"csv", SourceKind::csv_column}, {"gcode", SourceKind::gcode}},
                      d.kind);
   static const std::vector<std::string> common = {"source", "scale"};
   std::vector<std::string> allowed = common;
@@ -268,11 +329,15 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
       allowed.insert(allowed.end(), {"distribution", "mean", "min", "max", "std", "stream"});
       break;
     case SourceKind::float32_file:
-      allowed.insert(allowed.end(), {"file", "start_sample", "count", "end"});
+      allowed.insert(allowed.end(), {"file", "start_sample", "count", "end", "made_by"});
       break;
     case SourceKind::csv_column:
       allowed.insert(allowed.end(), {"file", "column", "header", "delimiter", "decimal",
-                                     "start_sample", "count", "end"});
+                                     "start_sample", "count", "end", "made_by"});
+      break;
+    case SourceKind::gcode:
+      allowed.insert(allowed.end(), {"file", "axis", "quantity", "travel_min", "travel_max",
+                                     "acceleration", "rapid"});
       break;
   }
   check_fields(v, allowed, context);
@@ -293,7 +358,11 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
                         d.distribution);
   }
   if (const auto f = v["file"]) d.file = scalar(f, "file of " + context).value_or("");
-  if ((d.kind == SourceKind::float32_file || d.kind == SourceKind::csv_column) && d.file.empty()) {
+  if (const auto m = v["made_by"]) d.made_by = scalar(m, "made_by of " + context).value_or("");
+  if (d.kind == SourceKind::gcode) gcode_fields(v, d, context);
+  if ((d.kind == SourceKind::float32_file || d.kind == SourceKind::csv_column ||
+       d.kind == SourceKind::gcode) &&
+      d.file.empty()) {
     error(v, context + " needs 'file'");
   }
   if (const auto c = v["column"]) d.column = scalar(c, "column of " + context).value_or("");
@@ -306,6 +375,30 @@ void Parser::source_fields(const YAML::Node& v, DisturbanceBinding& d) {
   if (const auto e = v["end"]) {
     choose<bool>(e, "end of record", {{"repeat", false}, {"hold", true}}, d.hold_last);
   }
+}
+
+// `source: gcode`: which axis and quantity of the trajectory, its travel and feed settings.
+void Parser::gcode_fields(const YAML::Node& v, DisturbanceBinding& d, const std::string& context) {
+  if (const auto a = v["axis"]) {
+    choose<std::string>(a, "axis of " + context, {{"x", "x"}, {"y", "y"}, {"z", "z"}}, d.axis);
+  } else {
+    error(v, context + " needs 'axis': x, y or z");
+  }
+  if (const auto q = v["quantity"]) {
+    choose<std::string>(q, "quantity of " + context,
+                        {{"position", "position"}, {"velocity", "velocity"}}, d.quantity);
+  }
+  auto positive = [&](const char* field, double& out) {
+    if (const auto f = v[field]) {
+      out = number(f, std::string(field) + " of " + context).value_or(out);
+      if (!(out > 0.0) || !std::isfinite(out)) error(f, std::string(field) + " of " + context + " must be positive");
+    }
+  };
+  positive("acceleration", d.acceleration);
+  positive("rapid", d.rapid);
+  if (const auto f = v["travel_min"]) d.travel_min = number(f, "travel_min of " + context).value_or(d.travel_min);
+  if (const auto f = v["travel_max"]) d.travel_max = number(f, "travel_max of " + context).value_or(d.travel_max);
+  if (!(d.travel_min < d.travel_max)) error(v, context + ": travel_min must be below travel_max");
 }
 
 void Parser::disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out) {
@@ -390,6 +483,17 @@ void Parser::actions(const YAML::Node& e, Event& ev) {
     }
   }
   if (ev.actions.empty()) error(e, "an event needs something to do: set, offset, scale or fault");
+}
+
+// One condition or a list of them.
+void Parser::conditions(const YAML::Node& n, const std::string& what, std::vector<Condition>& out) {
+  if (n.IsSequence()) {
+    for (const auto& c : n) {
+      if (auto cond = condition(c, what)) out.push_back(*cond);
+    }
+  } else if (auto cond = condition(n, what)) {
+    out.push_back(*cond);
+  }
 }
 
 void Parser::events(const YAML::Node& n, std::vector<Event>& out) {
@@ -560,18 +664,12 @@ void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
       error(n, "duration must be a positive time in seconds");
     }
   }
-  if (const auto n = root["stop_when"]) {
-    if (n.IsSequence()) {
-      for (const auto& c : n) {
-        if (auto cond = condition(c, "stop condition")) s.stop_when.push_back(*cond);
-      }
-    } else if (auto cond = condition(n, "stop condition")) {
-      s.stop_when.push_back(*cond);
-    }
-  }
-  if (!root["duration"] && !root["stop_when"] && s.clock.mode != ClockMode::lockstep) {
-    error(root, "the scenario needs 'duration' or 'stop_when' (only a lockstep run may end on "
-                "its controller alone)");
+  if (const auto n = root["stop_when"]) conditions(n, "stop condition", s.stop_when);
+  if (const auto n = root["finish_when"]) conditions(n, "finish condition", s.finish_when);
+  if (!root["duration"] && !root["stop_when"] && !root["finish_when"] &&
+      s.clock.mode != ClockMode::lockstep) {
+    error(root, "the scenario needs 'duration', 'finish_when' or 'stop_when' (only a lockstep run "
+                "may end on its controller alone)");
   }
   if (const auto n = root["record"]) record(n, s.record);
   if (const auto n = root["seed"]) s.seed = static_cast<std::uint64_t>(integer(n, "seed").value_or(1));
