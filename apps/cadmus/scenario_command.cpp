@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -190,6 +191,24 @@ void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::Reso
   if (!r.score.empty()) fmt::print("score:\n{}", run::score_table(r.score));
 }
 
+// The monitor's first plots, each name checked against what the records carry.
+std::vector<std::vector<std::string>> default_plots(const ScenarioSpec& s, const run::RecordLayout& layout) {
+  std::vector<std::vector<std::string>> plots;
+  plantdef::Diagnostics d(s.file);
+  for (const auto& plot : s.monitor.plots) {
+    plots.emplace_back();
+    for (const auto& v : plot) {
+      const auto name = v.text();
+      const bool recorded = std::any_of(layout.columns.begin(), layout.columns.end(),
+                                        [&](const auto& c) { return c.name == name; });
+      if (!recorded) d.error(v.where, "monitor plots: '" + name + "' is not among the recorded variables");
+      plots.back().push_back(name);
+    }
+  }
+  if (!d.empty()) throw Error(ErrorCode::invalid_argument, d.format());
+  return plots;
+}
+
 void write_timing_json(const std::string& path, const run::RunResult& r) {
   std::ofstream out(path);
   if (!out) throw Error(ErrorCode::invalid_argument, "cannot write timing statistics '" + path + "'");
@@ -290,6 +309,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     mo.token = spec->monitor.token;
     mo.stream_rate_hz = spec->monitor.rate_hz;
     mo.web_root = CADMUS_WEB_ROOT;
+    mo.default_plots = default_plots(*spec, layout);
     for (const auto& b : spec->link.registers) {
       if (b.spec.direction == link::Direction::sensor) {
         mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});

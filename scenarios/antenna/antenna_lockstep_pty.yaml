@@ -31,5 +31,8 @@ score:
   peak_torque_az: {max_abs: motor_torque_az, unit: N m}
   peak_torque_el: {max_abs: motor_torque_el, unit: N m}
   mean_wind: {mean: wind_speed, unit: m/s}
+monitor:                           # served with --monitor (make run); the page's first plots
+  enabled: false
+  plots: [[signal], [error_az, error_el], [motor_torque_az, motor_torque_el, wind_torque_az]]
 controller:
   command: [cadmus_antenna_controller, --serial, "{device}", --period, "0.005"]

@@ -563,8 +563,10 @@ void Parser::monitor(const YAML::Node& n, MonitorSpec& m) {
     return;
   }
   if (!expect_map(n, "monitor")) return;
-  check_fields(n, {"bind", "port", "token", "rate", "start_paused", "linger"}, "monitor");
+  check_fields(n, {"enabled", "bind", "port", "token", "rate", "start_paused", "linger", "plots"},
+               "monitor");
   m.enabled = true;
+  if (const auto e = n["enabled"]) m.enabled = scalar(e, "monitor enabled").value_or("true") == "true";
   if (const auto b = n["bind"]) m.bind_address = scalar(b, "monitor bind address").value_or("127.0.0.1");
   if (const auto p = n["port"]) {
     m.port = static_cast<int>(integer(p, "monitor port").value_or(0));
@@ -574,6 +576,22 @@ void Parser::monitor(const YAML::Node& n, MonitorSpec& m) {
   if (const auto r = n["rate"]) m.rate_hz = number(r, "monitor rate").value_or(30.0);
   if (const auto p = n["start_paused"]) m.start_paused = scalar(p, "start_paused").value_or("false") == "true";
   if (const auto l = n["linger"]) m.linger_s = number(l, "monitor linger").value_or(0.0);
+  if (const auto p = n["plots"]) {
+    if (!p.IsSequence() || p.size() == 0 || p.size() > 4) {
+      error(p, "monitor plots must be a list of 1 to 4 plots, each a list of names: [[signal], [error_az, error_el]]");
+      return;
+    }
+    for (const auto& plot : p) {
+      if (!plot.IsSequence() || plot.size() == 0) {
+        error(plot, "a monitor plot must be a list of names: [error_az, error_el]");
+        continue;
+      }
+      m.plots.emplace_back();
+      for (const auto& name : plot) {
+        if (auto ref = variable(name, "a plotted variable")) m.plots.back().push_back(*ref);
+      }
+    }
+  }
 }
 
 void Parser::solver(const YAML::Node& n, SolverOverride& o) {

@@ -150,6 +150,9 @@ struct MonitorSpec {
   double rate_hz = 30.0;
   bool start_paused = false;
   double linger_s = 0.0;  // keep serving this long after the run ends, for a last look
+  // What the page plots when it opens (until the user chooses): one list of
+  // variables per plot.
+  std::vector<std::vector<VariableRef>> plots;
 };
 
 // The plant's solver as the scenario runs it: another sampling period (and

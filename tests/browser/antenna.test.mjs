@@ -7,22 +7,11 @@
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-function setting(name) {
-  const value = process.env[name];
-  if (!value) throw new Error(`${name} is not set: run this test through ctest`);
-  return value;
-}
-
-const require = createRequire(path.join(setting('CADMUS_NODE_MODULES'), 'index.js'));
-const { chromium } = require('playwright-core');
-const chromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-unsafe-swiftshader'];
+import { launchChromium, setting } from './browser_support.mjs';
 
 test('the antenna demo: the monitor shows the pass, the run finishes on the set', { timeout: 280_000 }, async (t) => {
   const out = setting('CADMUS_BROWSER_OUT');
@@ -53,10 +42,7 @@ test('the antenna demo: the monitor shows the pass, the run finishes on the set'
     }, 50);
     exited.then((code) => reject(new Error(`cadmus exited (${code}) before its URL:\n${output}`)));
   });
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: setting('CADMUS_CHROMIUM'), headless: true, args: chromiumFlags,
-    viewport: { width: 1500, height: 950 },
-  });
+  context = await launchChromium(profile);
   const page = context.pages()[0] || (await context.newPage());
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
@@ -67,15 +53,27 @@ test('the antenna demo: the monitor shows the pass, the run finishes on the set'
   // The view is chosen from the run's variables, and every binding is there.
   assert.equal(await page.inputValue('#view3d-kind'), 'antenna');
   assert.equal((await page.textContent('#view3d-missing')).trim(), '');
+  // The scenario's first plots: the signal, the two pointing errors, the torques.
+  assert.equal(await page.inputValue('#plot-count'), '3');
+  assert.equal(await page.inputValue('tr[data-column="signal"] select'), '0');
+  assert.equal(await page.inputValue('tr[data-column="error_el"] select'), '1');
+  assert.equal(await page.isChecked('tr[data-column="psi_m"] input[type=checkbox]'), false);
+  assert.equal(await page.isChecked('tr[data-column="signal"] input[type=checkbox]'), true);
   // The controller locks on: the signal strength climbs to 10 V.
   await page.waitForFunction(() => window.cadmusMonitor.latest('signal') > 9.5, null, { timeout: 60_000 });
   // The wind blows and the satellite climbs while we watch.
   await page.waitForFunction(() => window.cadmusMonitor.latest('theta_ref') > 0.3, null, { timeout: 60_000 });
   await page.screenshot({ path: path.join(out, 'monitor-antenna.png'), fullPage: true });
+  assert.deepEqual(problems, [], 'no script errors on the page');
+  // The rest of the pass runs without the page: headless Chromium draws in software,
+  // and on two cores that would slow the run it watches.
+  await context.close();
+  context = undefined;
 
-  const code = await Promise.race([exited, new Promise((r) => setTimeout(() => r('timeout'), 120_000))]);
+  let timer;
+  const code = await Promise.race([exited, new Promise((r) => { timer = setTimeout(() => r('timeout'), 120_000); })]);
+  clearTimeout(timer);  // else node waits for it before it exits
   assert.equal(code, 0, output);
   assert.match(output, /run finished: finish condition 'satellite_set > 0' holds/);
   assert.match(output, /mean_signal +9\.\d+ V/);
-  assert.deepEqual(problems, [], 'no script errors on the page');
 });

@@ -7,25 +7,12 @@
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-function setting(name) {
-  const value = process.env[name];
-  if (!value) throw new Error(`${name} is not set: run this test through ctest`);
-  return value;
-}
+import { launchChromium, setting } from './browser_support.mjs';
 
-const require = createRequire(path.join(setting('CADMUS_NODE_MODULES'), 'index.js'));
-const { chromium } = require('playwright-core');
-
-// The flags this machine's Chromium needs: no sandbox as root, no GPU, and nothing that
-// reaches for the network on its own.
-const chromiumFlags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--enable-unsafe-swiftshader'];
 
 // Starts the fixture and resolves with its URL once it has printed it (it compiles the
 // plant first, which takes a while on a cold cache).
@@ -62,12 +49,7 @@ test('the monitor plots a running plant, and the plant answers the UI', { timeou
     rmSync(profile, { recursive: true, force: true });
   });
   const url = await fixture.url;
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: setting('CADMUS_CHROMIUM'),
-    headless: true,
-    args: chromiumFlags,
-    viewport: { width: 1500, height: 950 },
-  });
+  context = await launchChromium(profile);
   const page = context.pages()[0] || (await context.newPage());
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));

@@ -38,7 +38,7 @@ async function start() {
   const store = new FrameStore(columns.length);
   const latestOf = (name) => (columnIndex.has(name) ? store.latest(columnIndex.get(name)) : undefined);
 
-  const settings = loadSettings(layout.plant, columns);
+  const settings = loadSettings(layout.plant, columns, layout.default_plots);
   const save = () => saveSettings(layout.plant, settings);
   const plots = new PlotPanel($('plots'), columns, store, settings, save);
   const table = new VariableTable($('variable-table').tBodies[0], columns, settings, () => {

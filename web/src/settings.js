@@ -8,20 +8,26 @@ function storageKey(plant) {
   return `cadmus.monitor.${plant}`;
 }
 
-function defaults(columns) {
+// The scenario's `monitor: {plots: ...}` when it has one (one list of names per
+// plot), else the first six states and inputs on one plot.
+function defaults(columns, chosen) {
   const vars = {};
+  const plotOf = new Map();
+  (chosen || []).forEach((names, plot) => names.forEach((name) => plotOf.set(name, plot)));
   let shown = 0;
   columns.forEach((c, i) => {
     // States and inputs first: what a user of a new plant most likely wants to see.
-    const interesting = (c.kind === 'state' || c.kind === 'input') && shown < 6;
+    const interesting = !plotOf.size && (c.kind === 'state' || c.kind === 'input') && shown < 6;
     if (interesting) shown += 1;
-    vars[c.name] = { plot: interesting ? 0 : -1, color: palette[i % palette.length] };
+    const plot = plotOf.has(c.name) ? plotOf.get(c.name) : interesting ? 0 : -1;
+    vars[c.name] = { plot, color: palette[i % palette.length] };
   });
-  return { plots: 1, windowS: 10, envelope: false, vars, view3d: { kind: 'antenna', bindings: {} } };
+  const plots = Math.max(1, (chosen || []).length);
+  return { plots, windowS: 10, envelope: false, vars, view3d: { kind: 'antenna', bindings: {} } };
 }
 
-export function loadSettings(plant, columns) {
-  const base = defaults(columns);
+export function loadSettings(plant, columns, chosen) {
+  const base = defaults(columns, chosen);
   let saved = {};
   try {
     saved = JSON.parse(localStorage.getItem(storageKey(plant)) || '{}') || {};

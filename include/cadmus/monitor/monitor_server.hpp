@@ -31,6 +31,8 @@ struct MonitorOptions {
   std::filesystem::path web_root;       // the built UI (index.html); without it, a plain page
   double stream_rate_hz = 30.0;         // frames per second on the stream, 1 to 60
   std::vector<SensorRegister> sensors;  // fault targets; empty: any register id is passed on
+  // The page's first plots (record column names, one list per plot); empty: its own choice.
+  std::vector<std::vector<std::string>> default_plots;
 };
 
 // Runs its own thread from construction to stop(). The layout and variables are copied;

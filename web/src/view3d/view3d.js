@@ -28,6 +28,7 @@ export class View3D {
       elements.view.append(this.renderer.domElement);
       this.camera = new THREE.PerspectiveCamera(45, 2, 0.1, 200);
       this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+      this.controls.addEventListener('change', () => { this.dirty = true; });
       new ResizeObserver(() => this.resize()).observe(elements.view);
     }
     elements.kind.replaceChildren(...definitions.map((d) => new Option(d.label, d.name)));
@@ -88,6 +89,7 @@ export class View3D {
     sun.position.set(5, 10, 7);
     this.scene.add(sun);
     this.active = { definition, model: definition.create(THREE, this.scene) };
+    this.dirty = true;
     const eye = definition.camera || [6, 5, 8];
     this.camera.position.set(...eye);
     this.controls.target.set(0, 1, 0);
@@ -111,9 +113,17 @@ export class View3D {
     return out;
   }
 
+  // Drawn only when a value or the camera moved: records arrive at the stream's
+  // rate (30 per second by default), and a frame drawn twice costs the CPU that a
+  // machine without a GPU needs for the run itself.
   render() {
     if (!this.renderer || !this.active || this.elements.panel.open === false) return;
-    this.active.model.update(this.values());
+    const values = this.values();
+    const key = JSON.stringify(values);
+    if (key === this.drawn && !this.dirty) return;
+    this.drawn = key;
+    this.dirty = false;
+    this.active.model.update(values);
     this.renderer.render(this.scene, this.camera);
   }
 
@@ -123,5 +133,6 @@ export class View3D {
     this.renderer.setSize(width, height);
     this.camera.aspect = width / height;
     this.camera.updateProjectionMatrix();
+    this.dirty = true;
   }
 }
