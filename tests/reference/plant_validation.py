@@ -18,7 +18,9 @@ integrates the equations with scipy (rtol 1e-10) for each of those runs
   halvings (RATIO_EVENTS); it is printed beside h |Delta a|, one such
   step's error.
 
-Usage: plant_validation.py antenna|cnc CADMUS_EXE SOURCE_DIR OUT_DIR
+Usage: plant_validation.py antenna|cnc|cnc_3axis|cnc_axis_x_backlash|cnc_axis_x_rigid
+       CADMUS_EXE SOURCE_DIR OUT_DIR
+(cnc is cnc_3axis_backlash.yaml)
 Prints markdown tables; exit 1 if a bound fails.
 """
 import math
@@ -53,12 +55,14 @@ def antenna_jumps():
     return out
 
 
-def cnc_jumps():
-    """|Delta a| = 2 T_f / J for a screw, 2 F_f / m for a table."""
+def cnc_jumps(plant_name):
+    """|Delta a| = 2 T_f / J for a screw, 2 F_f / m for a table (T_f,eq / J_eq
+    on the rigid axis): a body's friction changing sign, or the body sticking."""
+    plant = cnc_reference.PLANTS[plant_name]
     out = {}
-    for axis, (mass, table_friction, inertia, screw_friction) in cnc_reference.TABLE.items():
-        out[f"omega_{axis}"] = 2 * screw_friction / inertia
-        out[f"vel_{axis}"] = 2 * table_friction / mass
+    for i, axis in enumerate(plant.axes):
+        for body in plant.bodies[axis]:
+            out[plant.states[plant.size * i + body.speed]] = 2 * body.level / body.inertia
     return out
 
 
@@ -151,20 +155,181 @@ def cnc_plant():
     }
 
     def reference(run, h, rtol, step_fraction):
-        return cnc_reference.simulate(run["schedule"], run["duration"], 1e-3, run["initial"],
-                                      rtol, cnc_reference.MAX_STEP * step_fraction)
+        return cnc_reference.simulate("cnc_3axis_backlash", run["schedule"], run["duration"],
+                                      1e-3, run["initial"], rtol,
+                                      cnc_reference.PLANTS["cnc_3axis_backlash"].max_step *
+                                      step_fraction)
 
     return {"plant": "scenarios/cnc/cnc_3axis_backlash.yaml", "substeps": 1, "h": 1e-3,
-            "period": 1e-3, "states": cnc_reference.STATES, "groups": groups,
-            "runs": [smooth, events], "reference": reference, "reference_uses_h": False,
-            "jumps": cnc_jumps()}
+            "period": 1e-3, "states": cnc_reference.PLANTS["cnc_3axis_backlash"].states,
+            "groups": groups, "runs": [smooth, events], "reference": reference,
+            "reference_uses_h": False, "jumps": cnc_jumps("cnc_3axis_backlash")}
+
+
+def cnc_groups(plant_name):
+    plant = cnc_reference.PLANTS[plant_name]
+    what = [("screw angle", "rad"), ("screw speed", "rad/s"), ("table position", "m"),
+            ("table speed", "m/s")][:plant.size]
+    prefix = "" if len(plant.axes) == 1 else "{} "
+    return [((prefix + label).format(plant.axes[i // plant.size]), name, unit)
+            for i, (name, (label, unit)) in
+            enumerate(zip(plant.states, what * len(plant.axes)))]
+
+
+def moving_start(plant_name, speeds, torques, forces):
+    """Each axis turning at the given screw speed, the nut pressed on the
+    front flank by the force its steady acceleration needs under the torque
+    (below the envelope's limit or at it) and the force against the table,
+    so that the contact never opens and no speed reaches zero."""
+    plant = cnc_reference.PLANTS[plant_name]
+    travel, eta = cnc_reference.TRAVEL, cnc_reference.EFFICIENCY
+    initial = {}
+    for i, axis in enumerate(plant.axes):
+        mass, ff, inertia, tf = cnc_reference.TABLE[axis]
+        names = plant.states[plant.size * i:plant.size * (i + 1)]
+        w = speeds[axis]
+        torque = cnc_reference.envelope_b(axis, torques[axis], w)
+        weight = mass * cnc_reference.G if axis == "z" else 0.0
+        resisting = ff + forces[axis] + weight
+        accel = (torque - tf - cnc_reference.VISCOUS * w ** (2 / 3) - travel / eta * resisting) / \
+            (inertia / travel + travel * mass / eta)
+        push = mass * accel + resisting
+        initial.update({names[0]: (cnc_reference.BACKLASH / 2 + push / plant.stiffness) / travel,
+                        names[1]: w, names[3]: w * travel})
+    return initial
+
+
+def resting_start(plant_name, preloads):
+    """Every axis at rest, its nut on the front flank at the given force."""
+    plant = cnc_reference.PLANTS[plant_name]
+    return {plant.states[plant.size * i]: (cnc_reference.BACKLASH / 2 +
+                                           preloads[a] / plant.stiffness) / cnc_reference.TRAVEL
+            for i, a in enumerate(plant.axes)}
+
+
+def cnc_single_plant(plant_name, substeps, runs):
+    def reference(run, h, rtol, step_fraction):
+        return cnc_reference.simulate(plant_name, run["schedule"], run["duration"], 1e-3,
+                                      run["initial"], rtol,
+                                      cnc_reference.PLANTS[plant_name].max_step * step_fraction)
+
+    plant = cnc_reference.PLANTS[plant_name]
+    disturbances = [n for a in plant.axes for n in plant.inputs[a][1:] if n]
+    return {"plant": f"scenarios/cnc/{plant_name}.yaml", "substeps": substeps,
+            "h": 1e-3 / substeps, "period": 1e-3, "states": plant.states,
+            "groups": cnc_groups(plant_name), "runs": runs, "reference": reference,
+            "reference_uses_h": False, "jumps": cnc_jumps(plant_name),
+            "disturbances": disturbances}
+
+
+def cnc_rigid_plant():
+    smooth = {
+        # The envelope's limit 12 - 0.00955 w cuts the 12 N m command all the
+        # way, past the rated speed (209 rad/s, then P_r / w); 300 N of
+        # cutting force; the speed stays far above the band.
+        "name": "smooth", "kind": "smooth", "duration": 0.2, "parameters": {},
+        "initial": {"omega": 20.0},
+        "schedule": [(0.0, {"torque_command": 12.0, "cutting_force": 300.0})]}
+    events = {
+        # 3 N m breaks the axis away (T_f,eq = 1.435 N m); 12 N m is cut by
+        # the envelope; -12 N m reverses it through the band without
+        # sticking; 0 lets it coast to rest and stick; 1.2 N m is below the
+        # break-away, until a cutting force of -200 N (pushing +x) adds
+        # 0.34 N m and the axis creeps away; +400 N stops it and it sticks.
+        "name": "events", "kind": "events", "duration": 0.6, "parameters": {}, "initial": {},
+        "schedule": [(0.0, {"torque_command": 3.0, "cutting_force": 0.0}),
+                     (0.10, {"torque_command": 12.0}),
+                     (0.15, {"torque_command": -12.0}),
+                     (0.22, {"torque_command": 0.0}),
+                     (0.40, {"torque_command": 1.2}),
+                     (0.45, {"cutting_force": -200.0}),
+                     (0.55, {"cutting_force": 400.0})]}
+    return cnc_single_plant("cnc_axis_x_rigid", 1, [smooth, events])
+
+
+def cnc_axis_backlash_plant():
+    smooth = {
+        "name": "smooth", "kind": "smooth", "duration": 0.3, "parameters": {},
+        "initial": moving_start("cnc_axis_x_backlash", {"x": 20.0}, {"x": 3.0}, {"x": 300.0}),
+        "schedule": [(0.0, {"torque_command": 3.0, "cutting_force": 300.0})]}
+    events = {
+        # From rest with the nut on its front flank at 150 N (below the
+        # table's 200 N: both bodies stuck). 3 N m breaks the screw away; the
+        # nut pushes the table until it breaks away too; 12 N m is cut by the
+        # envelope; 300 N of cutting force presses the table onto the nut;
+        # -3 N m brakes the axis to a stop and reverses it (the table's speed
+        # through zero), the nut crossing the play to the back flank.
+        # (A long run with the contact rattling across the undamped play is
+        # not fit for this check: it is chaotic, the errors grow with time at
+        # every h.)
+        "name": "events", "kind": "events", "duration": 0.25, "parameters": {},
+        "initial": resting_start("cnc_axis_x_backlash", {"x": 150.0}),
+        "schedule": [(0.0, {"torque_command": 0.2, "cutting_force": 0.0}),
+                     (0.01, {"torque_command": 3.0}),
+                     (0.06, {"torque_command": 12.0}),
+                     (0.09, {"torque_command": 3.0, "cutting_force": 300.0}),
+                     (0.13, {"torque_command": -3.0})]}
+    return cnc_single_plant("cnc_axis_x_backlash", 4, [smooth, events])
+
+
+def cnc_3axis_plant():
+    forces = {"x": 300.0, "y": 200.0, "z": 100.0}
+    feed = {f"fcut_{a}": f for a, f in forces.items()}
+    feed.update({f"vref_{a}": 0.01 for a in "xyz"})
+    smooth = {
+        # Every axis feeding the way its reference does, so eq. 6.18's force
+        # acts against it all run; x's 12 N m is cut by the envelope. z
+        # starts settled on its nut (the plant's own start), pressed by its
+        # weight alone, so its contact rings at a fraction of the weight.
+        "name": "smooth", "kind": "smooth", "duration": 0.3, "parameters": {},
+        "initial": moving_start("cnc_3axis", {"x": 20.0, "y": 20.0, "z": 20.0},
+                                {"x": 12.0, "y": 5.0, "z": 10.0}, forces),
+        "schedule": [(0.0, dict(feed, torque_x=12.0, torque_y=5.0, torque_z=10.0))]}
+    events = {
+        # From rest, x and y with their nuts on the front flank at 150 N (the
+        # tables stuck below their 200 N), z settled on its nut (the plant's
+        # start) and held by its screw's friction under 4 N m (within its
+        # band 4.27 -+ 2.1 N m). The commands break the screws away and the
+        # nuts push the tables until they break away too; then each motor
+        # is driven at its stall torque, cut by the envelope; then the
+        # cutting forces of eq. 6.18 act against the feed (the references
+        # moving the same way), pressing each table onto its nut; then the
+        # commands brake and reverse x and y (each table's speed through
+        # zero, its nut crossing the play) and let z sink: the force stops
+        # as each axis turns against its reference, and acts again once z's
+        # reference turns too. (A long run with the contacts rattling across
+        # the undamped play is chaotic: the errors grow with time at every h.)
+        "name": "events", "kind": "events", "duration": 0.25, "parameters": {},
+        "initial": resting_start("cnc_3axis", {"x": 150.0, "y": 150.0, "z": 0.0}),
+        "schedule": [(0.0, {"torque_x": 0.2, "torque_y": 0.3, "torque_z": 4.0,
+                            "fcut_x": 0.0, "fcut_y": 0.0, "fcut_z": 0.0,
+                            "vref_x": 0.01, "vref_y": 0.01, "vref_z": 0.01}),
+                     (0.01, {"torque_x": 3.0, "torque_y": 5.0, "torque_z": 10.0}),
+                     (0.06, {"torque_x": 12.0, "torque_y": 22.0, "torque_z": 30.0}),
+                     (0.09, dict(feed, torque_x=3.0, torque_y=5.0, torque_z=10.0)),
+                     (0.13, {"torque_x": -3.0, "torque_y": -5.0, "torque_z": 2.0}),
+                     (0.20, {"vref_z": -0.01})]}
+    return cnc_single_plant("cnc_3axis", 4, [smooth, events])
 
 
 def mapping(values):
     return "{" + ", ".join(f"{k}: {v!r}" for k, v in values.items()) + "}"
 
 
-def write_scenario(run, plant_path, out_dir, tag, solver):
+def write_disturbances(run, names, period, path):
+    """One row per sampling period: step k reads row k (a csv source), the
+    values in force at the period's start, as the reference applies them."""
+    values = dict.fromkeys(names, 0.0)
+    pending = sorted(run["schedule"], key=lambda e: e[0])
+    with open(path, "w") as f:
+        f.write(",".join(names) + "\n")
+        for k in range(round(run["duration"] / period)):
+            while pending and pending[0][0] <= k * period + 1e-12:
+                values.update({n: v for n, v in pending.pop(0)[1].items() if n in values})
+            f.write(",".join(repr(values[n]) for n in names) + "\n")
+
+
+def write_scenario(run, plant_path, out_dir, tag, solver, disturbances=(), period=1e-3):
     lines = [f"plant: {plant_path}",
              f"description: {run['name']} open-loop run for the validation against DOP853",
              "clock: offline",
@@ -175,9 +340,16 @@ def write_scenario(run, plant_path, out_dir, tag, solver):
         lines.append("parameters: " + mapping(run["parameters"]))
     if run["initial"]:
         lines.append("initial: " + mapping(run["initial"]))
+    if disturbances:
+        table = os.path.join(out_dir, tag + "_disturbances.csv")
+        write_disturbances(run, disturbances, period, table)
+        lines.append("disturbances:")
+        lines += [f"  {n}: {{source: csv, file: {table}, column: {n}}}" for n in disturbances]
     lines.append("events:")
     for t, values in run["schedule"]:
-        lines.append(f"  - {{at: {t!r}, set: {mapping(values)}, note: \"inputs\"}}")
+        inputs = {n: v for n, v in values.items() if n not in disturbances}
+        if inputs:
+            lines.append(f"  - {{at: {t!r}, set: {mapping(inputs)}, note: \"inputs\"}}")
     path = os.path.join(out_dir, tag + "_scenario.yaml")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -200,7 +372,8 @@ def validate(which, plant, run, exe, source_dir, out_dir):
     for factor in factors:
         tag = f"{which}_{run['name']}_h{factor}"
         solver = {"step": plant["period"], "substeps": plant["substeps"] * factor}
-        run_cadmus(exe, write_scenario(run, plant_path, out_dir, tag, solver))
+        run_cadmus(exe, write_scenario(run, plant_path, out_dir, tag, solver,
+                                       plant.get("disturbances", ()), plant["period"]))
         cadmus[factor] = read_columns(os.path.join(out_dir, tag + ".csv"), names)
         h = plant["h"] / factor
         if factor == 1 or plant["reference_uses_h"]:
@@ -274,7 +447,9 @@ def report(which, plant, run, cadmus, refs, ref_error):
 
 def main():
     which, exe, source_dir, out_dir = sys.argv[1:5]
-    plant = {"antenna": antenna_plant, "cnc": cnc_plant}[which]()
+    plant = {"antenna": antenna_plant, "cnc": cnc_plant, "cnc_3axis": cnc_3axis_plant,
+             "cnc_axis_x_backlash": cnc_axis_backlash_plant,
+             "cnc_axis_x_rigid": cnc_rigid_plant}[which]()
     os.makedirs(out_dir, exist_ok=True)
     failed = []
     for run in plant["runs"]:
