@@ -218,8 +218,9 @@ def regime_guards(mode, body, i, load):
         new = "stuck" if abs(lo) < level else ("break+" if lo > 0 else "break-")
         return dict(mode, **{key: new}), y
 
-    def leave_band(y):
-        return dict(mode, **{key: "slide+" if y[i] > 0 else "slide-"}), y
+    def leave_band(side):
+        # By the edge it crossed (with eps = 0 the speed there is 0 itself).
+        return lambda y: (dict(mode, **{key: side}), y)
 
     def break_away(y):
         return dict(mode, **{key: "break+" if load(y) > 0 else "break-"}), y
@@ -235,7 +236,8 @@ def regime_guards(mode, body, i, load):
     if regime == "stuck":
         return [(lambda t, y: load(y) - level, 1, break_away),
                 (lambda t, y: load(y) + level, -1, break_away)]
-    leave = [(lambda t, y: y[i] - eps, 1, leave_band), (lambda t, y: y[i] + eps, -1, leave_band)]
+    leave = [(lambda t, y: y[i] - eps, 1, leave_band("slide+")),
+             (lambda t, y: y[i] + eps, -1, leave_band("slide-"))]
     if regime == "break+":
         return leave + [(lambda t, y: load(y) - level, -1, stick)]
     return leave + [(lambda t, y: load(y) + level, 1, stick)]
