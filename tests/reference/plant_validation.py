@@ -294,11 +294,12 @@ def cnc_3axis_plant():
         # is driven at its stall torque, cut by the envelope; then the
         # cutting forces of eq. 6.18 act against the feed (the references
         # moving the same way), pressing each table onto its nut; then the
-        # commands brake and reverse x and y (each table's speed through
-        # zero, its nut crossing the play) and let z sink: the force stops
-        # as each axis turns against its reference, and acts again once z's
-        # reference turns too. (A long run with the contacts rattling across
-        # the undamped play is chaotic: the errors grow with time at every h.)
+        # commands brake the axes: x's table stops, sticks and runs back (its
+        # nut crossing the play, the force off while it moves against its
+        # reference), y's and z's slow down; at 0.20 s z's reference turns,
+        # which switches z's force off. (A long run with the contacts
+        # rattling across the undamped play is chaotic: the errors grow with
+        # time at every h.)
         "name": "events", "kind": "events", "duration": 0.25, "parameters": {},
         "initial": resting_start("cnc_3axis", {"x": 150.0, "y": 150.0, "z": 0.0}),
         "schedule": [(0.0, {"torque_x": 0.2, "torque_y": 0.3, "torque_z": 4.0,
