@@ -176,11 +176,12 @@ def cnc_groups(plant_name):
             enumerate(zip(plant.states, what * len(plant.axes)))]
 
 
-def moving_start(plant_name, speeds, torques, forces):
+def moving_start(plant_name, speeds, torques, forces, ring):
     """Each axis turning at the given screw speed, the nut pressed on the
     front flank by the force its steady acceleration needs under the torque
     (below the envelope's limit or at it) and the force against the table,
-    so that the contact never opens and no speed reaches zero."""
+    plus `ring` newtons that set the contact ringing about that force; the
+    contact never opens and no speed reaches zero."""
     plant = cnc_reference.PLANTS[plant_name]
     travel, eta = cnc_reference.TRAVEL, cnc_reference.EFFICIENCY
     initial = {}
@@ -193,7 +194,7 @@ def moving_start(plant_name, speeds, torques, forces):
         resisting = ff + forces[axis] + weight
         accel = (torque - tf - cnc_reference.VISCOUS * w ** (2 / 3) - travel / eta * resisting) / \
             (inertia / travel + travel * mass / eta)
-        push = mass * accel + resisting
+        push = mass * accel + resisting + ring
         initial.update({names[0]: (cnc_reference.BACKLASH / 2 + push / plant.stiffness) / travel,
                         names[1]: w, names[3]: w * travel})
     return initial
@@ -250,7 +251,9 @@ def cnc_rigid_plant():
 def cnc_axis_backlash_plant():
     smooth = {
         "name": "smooth", "kind": "smooth", "duration": 0.3, "parameters": {},
-        "initial": moving_start("cnc_axis_x_backlash", {"x": 20.0}, {"x": 3.0}, {"x": 300.0}),
+        # The contact rings about its 526 N at +-200 N.
+        "initial": moving_start("cnc_axis_x_backlash", {"x": 20.0}, {"x": 3.0}, {"x": 300.0},
+                                200.0),
         "schedule": [(0.0, {"torque_command": 3.0, "cutting_force": 300.0})]}
     events = {
         # From rest with the nut on its front flank at 150 N (below the
@@ -278,12 +281,13 @@ def cnc_3axis_plant():
     feed.update({f"vref_{a}": 0.01 for a in "xyz"})
     smooth = {
         # Every axis feeding the way its reference does, so eq. 6.18's force
-        # acts against it all run; x's 12 N m is cut by the envelope. z
-        # starts settled on its nut (the plant's own start), pressed by its
-        # weight alone, so its contact rings at a fraction of the weight.
+        # acts against it all run; x's 12 N m is cut by the envelope. x's and
+        # y's contacts ring at +-150 N about the force they need; z starts
+        # settled on its nut (the plant's own start), pressed by its weight
+        # alone, so its contact rings at a fraction of the weight.
         "name": "smooth", "kind": "smooth", "duration": 0.3, "parameters": {},
         "initial": moving_start("cnc_3axis", {"x": 20.0, "y": 20.0, "z": 20.0},
-                                {"x": 12.0, "y": 5.0, "z": 10.0}, forces),
+                                {"x": 12.0, "y": 5.0, "z": 10.0}, forces, 150.0),
         "schedule": [(0.0, dict(feed, torque_x=12.0, torque_y=5.0, torque_z=10.0))]}
     events = {
         # From rest, x and y with their nuts on the front flank at 150 N (the
@@ -300,7 +304,7 @@ def cnc_3axis_plant():
         # which switches z's force off. (A long run with the contacts
         # rattling across the undamped play is chaotic: the errors grow with
         # time at every h.)
-        "name": "events", "kind": "events", "duration": 0.25, "parameters": {},
+        "name": "events", "kind": "events", "duration": 0.3, "parameters": {},
         "initial": resting_start("cnc_3axis", {"x": 150.0, "y": 150.0, "z": 0.0}),
         "schedule": [(0.0, {"torque_x": 0.2, "torque_y": 0.3, "torque_z": 4.0,
                             "fcut_x": 0.0, "fcut_y": 0.0, "fcut_z": 0.0,
@@ -308,7 +312,7 @@ def cnc_3axis_plant():
                      (0.01, {"torque_x": 3.0, "torque_y": 5.0, "torque_z": 10.0}),
                      (0.06, {"torque_x": 12.0, "torque_y": 22.0, "torque_z": 30.0}),
                      (0.09, dict(feed, torque_x=3.0, torque_y=5.0, torque_z=10.0)),
-                     (0.13, {"torque_x": -3.0, "torque_y": -5.0, "torque_z": 2.0}),
+                     (0.13, {"torque_x": -3.0, "torque_y": -12.0, "torque_z": 1.0}),
                      (0.20, {"vref_z": -0.01})]}
     return cnc_single_plant("cnc_3axis", 4, [smooth, events])
 
