@@ -9,6 +9,7 @@ from those equations:
           solver's step: the band is sized by the step of the run compared);
           inside it the shaft is stuck (no motion at all) while its load is
           below T_c, else it breaks away against T_c sgn(load)
+          (karnopp_band.py)
     once per sampling period, from the state at its start: a shaft in its band
     with its load below T_c has its speed set to zero (SPEC: "decided from the
     state at the start of the step").
@@ -21,6 +22,7 @@ import math
 
 import numpy as np
 
+import karnopp_band
 from piecewise_dop853 import RTOL, integrate_piecewise
 
 N = 0.150 / 0.005
@@ -86,25 +88,10 @@ def loads(m, ax, cmd, s):
     return motor_torque(m, cmd, s[1]) - tau, N * tau + external
 
 
-def body_rates(regime, w, load, tc, b, j):
-    if regime == "stuck":
-        return 0.0, 0.0
-    if regime.startswith("break"):
-        return w, (load - (tc if regime == "break+" else -tc)) / j
-    return w, (load - (tc if regime == "slide+" else -tc) - b * w) / j
-
-
 def axis_rates(m, ax, cmd, s):
     lm, la = loads(m, ax, cmd, s)
-    rm = body_rates(m["motor"], s[1], lm, ax.tc1, ax.b1, ax.j1)
-    ra = body_rates(m["antenna"], s[3], la, ax.tc2, ax.b2, ax.j2)
-    return [rm[0], rm[1], ra[0], ra[1]]
-
-
-def regime_from_state(w, load, eps, tc):
-    if abs(w) <= eps:
-        return ("stuck" if abs(load) < tc else ("break+" if load > 0 else "break-"))
-    return "slide+" if w > 0 else "slide-"
+    return (karnopp_band.rates(m["motor"], s[1], lm, ax.tc1, ax.tc1 + ax.b1 * abs(s[1]), ax.j1) +
+            karnopp_band.rates(m["antenna"], s[3], la, ax.tc2, ax.tc2 + ax.b2 * abs(s[3]), ax.j2))
 
 
 def mode_from_state(ax, cmd, s):
@@ -114,8 +101,8 @@ def mode_from_state(ax, cmd, s):
     m["mesh"] = "+" if delta > ax.half_gap else ("-" if delta < -ax.half_gap else "gap")
     m["stop"] = "low" if s[2] < 0 else ("high" if s[2] > math.pi else "in")
     lm, la = loads(m, ax, cmd, s)
-    m["motor"] = regime_from_state(s[1], lm, ax.eps1, ax.tc1)
-    m["antenna"] = regime_from_state(s[3], la, ax.eps2, ax.tc2)
+    m["motor"] = karnopp_band.regime_from_state(s[1], lm, ax.eps1, ax.tc1)
+    m["antenna"] = karnopp_band.regime_from_state(s[3], la, ax.eps2, ax.tc2)
     return m
 
 
@@ -173,45 +160,9 @@ def axis_guards(m, ax, cmd, base):
     # Friction regimes of the two shafts.
     for key, speed_index, load_index, eps, tc in (("motor", 1, 0, ax.eps1, ax.tc1),
                                                   ("antenna", 3, 1, ax.eps2, ax.tc2)):
-        out.extend(regime_guards(m, key, ax, cmd, base, speed_index, load_index, eps, tc, sub))
+        load = (lambda k: lambda y: loads(m, ax, cmd, sub(y))[k])(load_index)
+        out.extend(karnopp_band.regime_guards(m, key, base + speed_index, load, eps, tc))
     return out
-
-
-def regime_guards(m, key, ax, cmd, base, speed_index, load_index, eps, tc, sub):
-    regime = m[key]
-    i = base + speed_index
-    load = lambda t, y: loads(m, ax, cmd, sub(y))[load_index]
-
-    def enter_band(y):
-        # The shaft reaches the band's edge: it stays there, stuck or breaking
-        # away, until the period ends (the speed sits exactly on the edge).
-        y = np.array(y)
-        y[i] = math.copysign(eps, y[i])
-        lo = loads(m, ax, cmd, sub(y))[load_index]
-        new = "stuck" if abs(lo) < tc else ("break+" if lo > 0 else "break-")
-        return dict(m, **{key: new}), y
-
-    def leave_band(y):
-        return dict(m, **{key: "slide+" if y[i] > 0 else "slide-"}), y
-
-    def break_away(y):
-        lo = loads(m, ax, cmd, sub(y))[load_index]
-        return dict(m, **{key: "break+" if lo > 0 else "break-"}), y
-
-    def stick(y):
-        return dict(m, **{key: "stuck"}), y
-
-    if regime == "slide+":
-        return [(lambda t, y: y[i] - eps, -1, enter_band)]
-    if regime == "slide-":
-        return [(lambda t, y: y[i] + eps, 1, enter_band)]
-    if regime == "stuck":
-        return [(lambda t, y: load(t, y) - tc, 1, break_away),
-                (lambda t, y: load(t, y) + tc, -1, break_away)]
-    leave = [(lambda t, y: y[i] - eps, 1, leave_band), (lambda t, y: y[i] + eps, -1, leave_band)]
-    if regime == "break+":
-        return leave + [(lambda t, y: load(t, y) - tc, -1, stick)]
-    return leave + [(lambda t, y: load(t, y) + tc, 1, stick)]
 
 
 def simulate(schedule, duration, period, band_step, initial=None, backlash=70e-6, rtol=RTOL,

@@ -33,6 +33,7 @@ import math
 
 import numpy as np
 
+import karnopp_band
 from piecewise_dop853 import RTOL, integrate_piecewise
 
 LEAD, EFFICIENCY, VISCOUS, G = 0.010, 0.95, 0.0005, 9.80665
@@ -143,32 +144,19 @@ def loads(plant, axis, mode, held, s):
     return [torque - TRAVEL / EFFICIENCY * force, force + cut - weight]
 
 
-def body_rates(body, regime, w, load):
-    if regime == "stuck":
-        return [0.0, 0.0]
-    if regime.startswith("break"):
-        return [w, (load - (body.level if regime == "break+" else -body.level)) / body.inertia]
-    sliding = body.viscous * abs(w) ** (2.0 / 3.0) + body.level
-    return [w, (load - (sliding if regime == "slide+" else -sliding)) / body.inertia]
-
-
 def axis_rates(plant, axis, mode, held, s):
     out = []
     for body, load in zip(plant.bodies[axis], loads(plant, axis, mode, held, s)):
-        out += body_rates(body, mode[body.name], s[body.speed], load)
+        w = s[body.speed]
+        out += karnopp_band.rates(mode[body.name], w, load, body.level,
+                                  body.viscous * abs(w) ** (2.0 / 3.0) + body.level, body.inertia)
     return out
-
-
-def regime_from_state(w, load, body):
-    if abs(w) <= body.band:
-        return "stuck" if abs(load) < body.level else ("break+" if load > 0 else "break-")
-    return "slide+" if w > 0 else "slide-"
 
 
 def mode_from_state(plant, axis, held, s):
     m = {} if plant.rigid else {"mesh": mesh_piece(TRAVEL * s[0] - s[2])}
     for body, load in zip(plant.bodies[axis], loads(plant, axis, m, held, s)):
-        m[body.name] = regime_from_state(s[body.speed], load, body)
+        m[body.name] = karnopp_band.regime_from_state(s[body.speed], load, body.band, body.level)
     return m
 
 
@@ -201,46 +189,9 @@ def axis_guards(plant, axis, mode, held, base):
     for k, body in enumerate(plant.bodies[axis]):
         load = (lambda k: lambda y: loads(plant, axis, mode, held,
                                           y[base:base + plant.size])[k])(k)
-        out += regime_guards(mode, body, base + body.speed, load)
+        out += karnopp_band.regime_guards(mode, body.name, base + body.speed, load, body.band,
+                                          body.level)
     return out
-
-
-def regime_guards(mode, body, i, load):
-    """The switches of one body's friction regime (speed at index i)."""
-    key, eps, level = body.name, body.band, body.level
-
-    def enter_band(y):
-        # The body reaches the band's edge: it stays there, stuck or breaking
-        # away, until the period ends (the speed sits exactly on the edge).
-        y = np.array(y)
-        y[i] = math.copysign(eps, y[i])
-        lo = load(y)
-        new = "stuck" if abs(lo) < level else ("break+" if lo > 0 else "break-")
-        return dict(mode, **{key: new}), y
-
-    def leave_band(side):
-        # By the edge it crossed (with eps = 0 the speed there is 0 itself).
-        return lambda y: (dict(mode, **{key: side}), y)
-
-    def break_away(y):
-        return dict(mode, **{key: "break+" if load(y) > 0 else "break-"}), y
-
-    def stick(y):
-        return dict(mode, **{key: "stuck"}), y
-
-    regime = mode[key]
-    if regime == "slide+":
-        return [(lambda t, y: y[i] - eps, -1, enter_band)]
-    if regime == "slide-":
-        return [(lambda t, y: y[i] + eps, 1, enter_band)]
-    if regime == "stuck":
-        return [(lambda t, y: load(y) - level, 1, break_away),
-                (lambda t, y: load(y) + level, -1, break_away)]
-    leave = [(lambda t, y: y[i] - eps, 1, leave_band("slide+")),
-             (lambda t, y: y[i] + eps, -1, leave_band("slide-"))]
-    if regime == "break+":
-        return leave + [(lambda t, y: load(y) - level, -1, stick)]
-    return leave + [(lambda t, y: load(y) + level, 1, stick)]
 
 
 def settled_start(plant, y):
