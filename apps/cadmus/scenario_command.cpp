@@ -325,6 +325,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
         spec->controller->command, link.device, link.port,
         spec->folder.empty() ? std::string(".") : spec->folder);
   }
+  if (spec->clock.start_timeout_s < 0.0) {
+    spec->clock.start_timeout_s = spec->controller ? spec->clock.stall_timeout_s : 0.0;
+  }
   install_signal_handlers();
   const auto realtime = run::prepare_realtime(spec->clock);  // held until the run ends
   const auto& warnings = realtime.warnings;
@@ -335,6 +338,12 @@ int run_scenario_command(const ScenarioRunOptions& options) {
              : spec->clock.mode == scenario::ClockMode::scaled   ? "scaled"
                                                                  : "offline",
              spec->seed, link.link ? ", link " + link.link->describe() : "");
+  if (link.link && spec->clock.mode == scenario::ClockMode::lockstep && !controller) {
+    fmt::print("waiting for the controller's first commands on {}{}\n",
+               spec->link.transport == scenario::Transport::udp ? fmt::format("UDP port {}", link.port) : link.device,
+               spec->clock.start_timeout_s > 0.0 ? fmt::format(" (for {:g} s)", spec->clock.start_timeout_s)
+                                                 : " (Ctrl-C ends the run)");
+  }
   std::fflush(stdout);
 
   run::ExecutiveOptions eo;

@@ -1,5 +1,6 @@
 #include "executive.hpp"
 
+#include <fmt/core.h>
 #include <time.h>
 
 #include <algorithm>
@@ -316,14 +317,20 @@ void Executive::run_lockstep(RunResult& result) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
-    const auto deadline = Clock::now() + stall;
+    // The first commands may take longer: a board being reset, a program
+    // started by hand on the printed device.
+    const bool first = plant_.step_index() == 0;
+    const double limit_s = first ? options_.clock.start_timeout_s : options_.clock.stall_timeout_s;
+    const auto deadline = limit_s > 0.0 ? Clock::now() + (first ? std::chrono::duration_cast<Clock::duration>(
+                                                                      std::chrono::duration<double>(limit_s))
+                                                                : stall)
+                                        : Clock::time_point::max();
     for (;;) {
       if (options_.interrupt && options_.interrupt->load()) return (void)done(result);
       const auto now = Clock::now();
       if (now >= deadline) {
         result.status = RunStatus::stalled;
-        result.reason = "no complete set of commands for " +
-                        std::to_string(options_.clock.stall_timeout_s) + " s";
+        result.reason = fmt::format("no {}complete set of commands for {:g} s", first ? "first " : "", limit_s);
         return;
       }
       const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));

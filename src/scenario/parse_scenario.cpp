@@ -121,7 +121,8 @@ void Parser::clock(const YAML::Node& n, ClockSpec& c) {
     return;
   }
   if (!expect_map(n, "clock")) return;
-  check_fields(n, {"mode", "factor", "stall_timeout", "pace", "priority", "cpu", "overrun"},
+  check_fields(n, {"mode", "factor", "stall_timeout", "start_timeout", "pace", "priority", "cpu",
+                   "overrun"},
                "clock");
   if (const auto m = n["mode"]) {
     choose<ClockMode>(m, "clock mode",
@@ -140,6 +141,10 @@ void Parser::clock(const YAML::Node& n, ClockSpec& c) {
   if (const auto s = n["stall_timeout"]) {
     c.stall_timeout_s = number(s, "stall timeout").value_or(2.0);
     if (!(c.stall_timeout_s > 0.0)) error(s, "stall timeout must be a positive time in seconds");
+  }
+  if (const auto s = n["start_timeout"]) {
+    c.start_timeout_s = number(s, "start timeout").value_or(0.0);
+    if (!(c.start_timeout_s >= 0.0)) error(s, "start timeout must be 0 (no limit) or a time in seconds");
   }
   if (const auto p = n["pace"]) {
     c.pace = number(p, "clock pace").value_or(0.0);

@@ -26,6 +26,9 @@ struct ClockSpec {
   double factor = 1.0;           // scaled: simulated seconds per wall second
   double stall_timeout_s = 2.0;  // lockstep: wall seconds without a complete command set
   double pace = 0.0;  // lockstep: at most this many simulated s per wall s; 0 = no limit
+  // lockstep: wall seconds to wait for the first complete command set; 0 = no
+  // limit; unset (< 0): stall_timeout with a controller Cadmus starts, else no limit
+  double start_timeout_s = -1.0;
   int priority = 0;              // realtime/scaled: SCHED_FIFO priority, 0 = do not ask
   int cpu = -1;                  // pin the executive thread to this CPU, -1 = do not
   OverrunPolicy overrun = OverrunPolicy::skip;

@@ -116,5 +116,39 @@ check("orbit that never rises", p.returncode == 1 and "the orbit never rises" in
       f"status {p.returncode}: {p.stderr.strip()}")
 check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
 
+# A controller started by hand, as a board is: without `controller:` the run
+# waits for the first commands past the stall timeout (5 s) and prints the
+# device to connect to; the result is the same pass to the last digit.
+import re
+import time
+external = os.path.join(work, "antenna_external.yaml")
+with open(scenario) as f:
+    text = f.read()
+text = text[:text.index("controller:\n  command")]
+text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
+with open(external, "w") as f:
+    f.write(text)
+ext_score = os.path.join(work, "external.json")
+sim = subprocess.Popen([cadmus, "run", external, "--score-json", ext_score], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True)
+header = ""
+while "waiting for" not in header and len(header) < 4000:
+    line = sim.stdout.readline()
+    if not line:
+        break
+    header += line
+device = re.search(r"waiting for the controller's first commands on (/dev/\S+)", header)
+check("external: device printed", device is not None, header.strip())
+if device:
+    time.sleep(6.0)
+    ctl = subprocess.run(["cadmus_antenna_controller", "--serial", device.group(1), "--period", "0.005"],
+                         capture_output=True, text=True, timeout=600)
+    rest = sim.communicate(timeout=600)[0]
+    check("external: finished", sim.returncode == 0 and "run finished" in rest, rest[-300:])
+    with open(ext_score) as f:
+        check("external: same pass", json.load(f) == score, "score equal to the controller-started run's")
+else:
+    sim.kill()
+
 print("antenna pass:", "ok" if not failures else "FAILED " + ", ".join(failures))
 sys.exit(1 if failures else 0)
