@@ -145,6 +145,7 @@ int run_offline_command(const OfflineRunOptions& options) {
   for (const auto& s : options.sets) apply_set(p, s);
   p.reset();
   for (const auto& s : options.sets) apply_set(p, s);
+  p.refresh_outputs();  // the first row agrees with what was set
 
   const double h = p.sample_time_s();
   const auto steps = static_cast<std::int64_t>(std::llround(options.duration_s / h));

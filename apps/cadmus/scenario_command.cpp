@@ -260,6 +260,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     return 1;
   }
   for (const auto& s : late_sets) apply_set(*plant, s);
+  plant->refresh_outputs();  // the first record agrees with what was set
   if (options.check_only) {
     fmt::print("{}: ok (plant '{}')\n", options.file, plant->name());
     return 0;

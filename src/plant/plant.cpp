@@ -219,6 +219,8 @@ std::vector<ElementRef> recordable_elements(const Plant& plant) {
   return out;
 }
 
+void Plant::refresh_outputs() noexcept { abi_->refresh_outputs(instance_); }
+
 // An exception from the plant's code is rethrown as one made here: the
 // original's type information lives in the plant's shared object, which may be
 // unloaded before a caller up the stack reads the message.

@@ -314,12 +314,14 @@ void Generator::abi() {
         "std::int32_t step_(void* p) { return static_cast<Plant_*>(p)->step_(); }\n"
         "const double* previous_(const void* p) {\n"
         "  return static_cast<const Plant_*>(p)->x_prev_.data();\n}\n"
-        "std::int64_t index_(const void* p) { return static_cast<const Plant_*>(p)->step_index; }\n\n";
+        "std::int64_t index_(const void* p) { return static_cast<const Plant_*>(p)->step_index; }\n"
+        "void refresh_(void* p) {\n  auto* q = static_cast<Plant_*>(p);\n"
+        "  q->outputs_(static_cast<double>(q->step_index) * step_s);\n}\n\n";
   e_ << "const cadmus_plant_abi kAbi_ = {\n    CADMUS_PLANT_ABI_VERSION,\n    " +
             c_string_literal(spec_.name) + ",\n    " + c_string_literal(spec_.description) + ",\n    " +
             c_string_literal(spec_.solver.method) + ",\n    step_s,\n    kSubsteps_,\n    " +
             std::to_string(variable_count_) + ",\n    kVariables_,\n" +
-            "    create_, destroy_, reset_, step_, address_, previous_, index_};\n\n";
+            "    create_, destroy_, reset_, step_, address_, previous_, index_, refresh_};\n\n";
 }
 
 void Generator::entry() {

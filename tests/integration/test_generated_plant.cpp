@@ -142,3 +142,35 @@ TEST(GeneratedPlant, ResetRestoresStatesAndVariablesButKeepsParameters) {
 }
 
 }  // namespace
+
+// Values set before the first step reach the outputs when asked, not only
+// after a step: the first record of a run must agree with what was set.
+TEST(GeneratedPlant, RefreshedOutputsFollowValuesSetBetweenSteps) {
+  Plant p = build("scenarios/spindle/spindle_ode.yaml");
+  p.handle("omega").set(10.0);
+  EXPECT_EQ(p.handle("speed_rpm").get(), 0.0);  // computed at creation, before the set
+  p.refresh_outputs();
+  EXPECT_DOUBLE_EQ(p.handle("speed_rpm").get(), 10.0 * 60.0 / (2.0 * 3.14159265358979323846));
+}
+
+// A model that refuses its parameters at reset is an error naming the model's
+// complaint, and the plant stays usable: the orbit that never rises.
+TEST(GeneratedPlant, AResetRefusedByAModelThrowsAndLeavesThePlantWhole) {
+  Plant p = build("scenarios/antenna/antenna.yaml");
+  p.handle("altitude").set(100e3);
+  p.handle("inclination").set(0.5);
+  p.handle("node_longitude").set(1.5707963);
+  try {
+    p.reset();
+    FAIL() << "the reset was accepted";
+  } catch (const cadmus::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("plant 'antenna': satellite: the orbit never rises"), std::string::npos)
+        << e.what();
+  }
+  p.handle("altitude").set(200e3);
+  p.handle("inclination").set(0.2617993877991494);
+  p.handle("node_longitude").set(3.151592653589793);
+  p.reset();
+  p.step_checked();
+  EXPECT_GT(p.handle("pass_length").get(), 155.0);
+}

@@ -84,6 +84,9 @@ class Plant {
   // throws); the plant is then left as it was.
   void reset();
 
+  // Recomputes the outputs from the present values (after sets between steps).
+  void refresh_outputs() noexcept;
+
   [[nodiscard]] std::int64_t step_index() const noexcept;
   [[nodiscard]] double time_s() const noexcept;  // step_index x sample time
 

@@ -10,7 +10,7 @@
 extern "C" {
 #endif
 
-#define CADMUS_PLANT_ABI_VERSION 1u
+#define CADMUS_PLANT_ABI_VERSION 2u
 #define CADMUS_PLANT_ENTRY "cadmus_plant_entry"
 
 /* What a declared name is. */
@@ -71,6 +71,10 @@ typedef struct {
   /* The states as they were before the last step (all finite if step() said so). */
   const double* (*previous_states)(const void* plant);
   int64_t (*step_index)(const void* plant);
+  /* The outputs again from the present states, inputs and parameters: after
+   * values were set between steps, so that what is read (the first record)
+   * agrees with them. */
+  void (*refresh_outputs)(void* plant);
 } cadmus_plant_abi;
 
 /* Every compiled plant exports this one symbol. */
