@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
     ++cycles;
   }
   cadmus_linux_serial_close(&port);
-  printf("cycles: %lu\nstop: %s\n", cycles, cadmus_status_text(rc));
+  /* On a serial line the simulator ends a run by hanging up: the read that
+   * fails then is the run's end, not a fault. */
+  printf("cycles: %lu\nstop: %s\n", cycles,
+         rc == CADMUS_E_IO ? "the line hung up (the run is over)" : cadmus_status_text(rc));
   return cycles > 0 ? 0 : 3;
 }
