@@ -84,6 +84,24 @@ if len(card) == 2:
           f"{card[0]['mean_wind']} vs {card[1]['mean_wind']}")
     check("scorecard text", "# Scorecard: reference controller" in p.stdout, "heading printed")
 
+# A student's controller in Python (tests/controllers/antenna_student.py: the
+# standard library only, a plain PID) graded on the same pass: it must finish
+# and hold the satellite, and the scorecard must rank the reference controller,
+# with its feed-forward and friction compensation, above it.
+student = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "controllers", "antenna_student.py")
+student_dir = os.path.join(work, "grade_student")
+p = subprocess.run([cadmus, "grade", scenario, "--out-dir", student_dir, "--title", "student",
+                    "--", sys.executable, student, "{device}"], capture_output=True, text=True)
+check("student exit", p.returncode == 0, f"status {p.returncode}; {p.stdout[-300:]}")
+with open(os.path.join(student_dir, "scorecard.csv")) as f:
+    s_card = list(csv.DictReader(f))
+if s_card:
+    s_signal = float(s_card[0]["mean_signal"])
+    check("student holds the satellite", s_card[0]["status"] == "finished" and s_signal > 9.0,
+          f"{s_card[0]['status']}, mean signal {s_signal:.3f} V")
+    check("reference ranks above", score["mean_signal"] > s_signal,
+          f"reference {score['mean_signal']:.3f} V > student {s_signal:.3f} V")
+
 # One-axis mode: the elevation follows the satellite exactly from the first
 # step on (the record at t = 0 is the initial state, before any step).
 score1, record1, _ = run("azimuth_only", "--set", "axis_mode=1")
