@@ -32,7 +32,9 @@
 #include <string.h>
 
 #include "cadmus_fw/linux_serial.h"
+#include "cadmus_fw/linux_udp.h"
 #include "cadmus_fw/protoc16.h"
+#include "cadmus_fw/udp_client.h"
 
 #define REG_AZIMUTH 0
 #define REG_ELEVATION 1
@@ -125,59 +127,125 @@ static uint16_t torque_register(double torque) {
   return (uint16_t)(int16_t)lround(clamp(torque / TORQUE_SCALE, -32767.0, 32767.0));
 }
 
+/* The link to the simulator, serial (Protoc16) or UDP (one datagram per cycle). */
+typedef struct transport {
+  int udp;
+  cadmus_linux_serial port;
+  cadmus_p16 p16;
+  cadmus_linux_udp sock;
+  cadmus_udp_client client;
+} transport;
+
+static const uint8_t sensor_registers[5] = {REG_AZIMUTH, REG_ELEVATION, REG_AZIMUTH_REF,
+                                            REG_ELEVATION_REF, REG_SIGNAL};
+
+/* Writes the torques (n_writes 0 on the first cycle), then reads the five sensor
+ * registers, which after the writes show the state one period later. Returns 0, or
+ * -1 when the run is over (the line hung up, or the reply says it ended). */
+static int cycle(transport* t, const uint16_t* torques, int n_writes, uint16_t* sensors) {
+  int i;
+  if (t->udp) {
+    cadmus_udp_request req;
+    cadmus_udp_reply reply;
+    req.n_writes = (uint8_t)n_writes;
+    req.n_reads = 5;
+    for (i = 0; i < n_writes; ++i) {
+      req.writes[i].reg = (uint8_t)(REG_TORQUE_AZ + i);
+      req.writes[i].value = torques[i];
+    }
+    for (i = 0; i < 5; ++i) req.reads[i] = sensor_registers[i];
+    if (cadmus_udp_exchange(&t->client, &req, &reply) != CADMUS_OK || reply.status != CADMUS_UDP_RUNNING)
+      return -1;
+    for (i = 0; i < 5; ++i) sensors[i] = reply.reads[i].value;
+    return 0;
+  }
+  for (i = 0; i < n_writes; ++i)
+    if (cadmus_p16_write(&t->p16, (uint8_t)(REG_TORQUE_AZ + i), torques[i]) != CADMUS_OK) return -1;
+  for (i = 0; i < 5; ++i)
+    if (cadmus_p16_read(&t->p16, sensor_registers[i], &sensors[i]) != CADMUS_OK) return -1;
+  return 0;
+}
+
+static int open_transport(transport* t, const char* device, const char* udp, long baud) {
+  memset(t, 0, sizeof *t);
+  if (udp != NULL) {
+    char host[256];
+    const char* colon = strrchr(udp, ':');
+    size_t n = colon ? (size_t)(colon - udp) : 0;
+    if (colon == NULL || n == 0 || n >= sizeof host) {
+      fprintf(stderr, "cadmus_antenna_controller: --udp wants HOST:PORT, got '%s'\n", udp);
+      return -1;
+    }
+    memcpy(host, udp, n);
+    host[n] = '\0';
+    if (cadmus_linux_udp_open(&t->sock, host, (uint16_t)atoi(colon + 1)) != 0) {
+      fprintf(stderr, "cadmus_antenna_controller: cannot reach %s: %s\n", udp, strerror(errno));
+      return -1;
+    }
+    t->udp = 1;
+    /* 0.5 s per attempt, 4 resends: the simulator answers a resend without a second step */
+    cadmus_udp_client_init(&t->client, cadmus_linux_udp_hal(&t->sock), 500, 4, 1);
+    return 0;
+  }
+  if (cadmus_linux_serial_open(&t->port, device, (uint32_t)baud, 'n', 1) != 0) {
+    fprintf(stderr, "cadmus_antenna_controller: cannot open %s: %s\n", device, strerror(errno));
+    return -1;
+  }
+  t->p16.hal = cadmus_linux_serial_hal(&t->port);
+  t->p16.reply_timeout_ms = 2000;
+  return 0;
+}
+
+static void close_transport(transport* t) {
+  if (t->udp)
+    cadmus_linux_udp_close(&t->sock);
+  else
+    cadmus_linux_serial_close(&t->port);
+}
+
 int main(int argc, char** argv) {
-  const char* device = NULL;
+  const char *device = NULL, *udp = NULL;
   double period = 0.005;
   long baud = 115200;
   int feedforward = 1, i;
   unsigned long periods = 0;
-  cadmus_linux_serial port;
-  cadmus_p16 link;
+  transport link;
   axis az, el;
+  uint16_t raw[5] = {0, 0, 0, 0, 0}, torques[2] = {0, 0};
   for (i = 1; i < argc; ++i) {
     if (strcmp(argv[i], "--serial") == 0 && i + 1 < argc) device = argv[++i];
+    else if (strcmp(argv[i], "--udp") == 0 && i + 1 < argc) udp = argv[++i];
     else if (strcmp(argv[i], "--period") == 0 && i + 1 < argc) period = atof(argv[++i]);
     else if (strcmp(argv[i], "--baud") == 0 && i + 1 < argc) baud = atol(argv[++i]);
     else if (strcmp(argv[i], "--no-feedforward") == 0) feedforward = 0;
     else {
-      fprintf(stderr, "usage: cadmus_antenna_controller --serial DEVICE [--period S] [--baud B] [--no-feedforward]\n");
+      fprintf(stderr, "usage: cadmus_antenna_controller (--serial DEVICE | --udp HOST:PORT) [--period S] "
+                      "[--baud B] [--no-feedforward]\n");
       return 2;
     }
   }
-  if (device == NULL || !(period >= 0.001 && period <= 0.1)) {
-    fprintf(stderr, "cadmus_antenna_controller: --serial DEVICE is required, --period in [0.001, 0.1] s\n");
+  if ((device == NULL) == (udp == NULL) || !(period >= 0.001 && period <= 0.1)) {
+    fprintf(stderr, "cadmus_antenna_controller: one of --serial DEVICE or --udp HOST:PORT is required, "
+                    "--period in [0.001, 0.1] s\n");
     return 2;
   }
-  if (cadmus_linux_serial_open(&port, device, (uint32_t)baud, 'n', 1) != 0) {
-    fprintf(stderr, "cadmus_antenna_controller: cannot open %s: %s\n", device, strerror(errno));
-    return 3;
-  }
-  link.hal = cadmus_linux_serial_hal(&port);
-  link.reply_timeout_ms = 2000;
+  if (open_transport(&link, device, udp, baud) != 0) return 3;
   /* SPEC section 4's table: total inertia, b2, T_c2 per axis */
   axis_init(&az, 0.00017, 0.0026, 36.0, period, 1);
   axis_init(&el, 0.00015, 0.003, 18.0, period, 0);
 
-  for (;;) {
-    uint16_t raw[5];
-    double torque_az, torque_el;
-    int r, ok = 1;
-    for (r = 0; r < 5 && ok; ++r) ok = cadmus_p16_read(&link, (uint8_t)r, &raw[r]) == CADMUS_OK;
-    if (!ok) break; /* the line hung up: the run is over */
-    if (periods == 0) {
-      axis_start(&az, (int16_t)raw[REG_AZIMUTH], (int16_t)raw[REG_AZIMUTH_REF] * ANGLE_SCALE);
-      axis_start(&el, (int16_t)raw[REG_ELEVATION], (int16_t)raw[REG_ELEVATION_REF] * ANGLE_SCALE);
-    }
-    torque_az = axis_update(&az, (int16_t)raw[REG_AZIMUTH], (int16_t)raw[REG_AZIMUTH_REF] * ANGLE_SCALE,
-                            period, feedforward);
-    torque_el = axis_update(&el, (int16_t)raw[REG_ELEVATION],
-                            (int16_t)raw[REG_ELEVATION_REF] * ANGLE_SCALE, period, feedforward);
-    if (cadmus_p16_write(&link, REG_TORQUE_AZ, torque_register(torque_az)) != CADMUS_OK ||
-        cadmus_p16_write(&link, REG_TORQUE_EL, torque_register(torque_el)) != CADMUS_OK)
-      break;
-    ++periods;
+  if (cycle(&link, torques, 0, raw) == 0) {
+    axis_start(&az, (int16_t)raw[REG_AZIMUTH], (int16_t)raw[REG_AZIMUTH_REF] * ANGLE_SCALE);
+    axis_start(&el, (int16_t)raw[REG_ELEVATION], (int16_t)raw[REG_ELEVATION_REF] * ANGLE_SCALE);
+    do {
+      torques[0] = torque_register(axis_update(&az, (int16_t)raw[REG_AZIMUTH],
+                                               (int16_t)raw[REG_AZIMUTH_REF] * ANGLE_SCALE, period, feedforward));
+      torques[1] = torque_register(axis_update(&el, (int16_t)raw[REG_ELEVATION],
+                                               (int16_t)raw[REG_ELEVATION_REF] * ANGLE_SCALE, period, feedforward));
+      ++periods;
+    } while (cycle(&link, torques, 2, raw) == 0);
   }
-  cadmus_linux_serial_close(&port);
+  close_transport(&link);
   printf("cadmus_antenna_controller: %lu periods\n", periods);
   return periods > 0 ? 0 : 1;
 }

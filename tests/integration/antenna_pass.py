@@ -134,6 +134,20 @@ check("orbit that never rises", p.returncode == 1 and "the orbit never rises" in
       f"status {p.returncode}: {p.stderr.strip()}")
 check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
 
+# The same pass over UDP on loopback (one datagram per period carries both
+# torques and the five reads): the same figures to the last digit.
+udp = os.path.join(work, "antenna_udp.yaml")
+with open(scenario) as f:
+    text = f.read()
+text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
+text = text.replace("link: {transport: serial, device: pty, baud: 115200}", "link: {transport: udp, port: 0}")
+text = text.replace('--serial, "{device}"', '--udp, "127.0.0.1:{port}"')
+with open(udp, "w") as f:
+    f.write(text)
+score_udp, _, out_udp = run("udp", scenario_file=udp)
+check("udp link", "link udp" in out_udp, "the run went over UDP")
+check("udp: same pass", score_udp == score, f"{score_udp} vs {score}")
+
 # A controller started by hand, as a board is: without `controller:` the run
 # waits for the first commands past the stall timeout (5 s) and prints the
 # device to connect to; the result is the same pass to the last digit.
