@@ -32,7 +32,7 @@ set_target_properties(cadmus_reference_controller PROPERTIES C_STANDARD 99
 
 # The spindle scenario's example controllers (scenarios/spindle/README.md): small
 # programs on the library, as a student would write them.
-foreach(law sliding_mode hysteresis)
+foreach(law sliding_mode hysteresis fuzzy)
   add_executable(cadmus_spindle_${law} examples/spindle_${law}.c examples/spindle_loop.c)
   target_link_libraries(cadmus_spindle_${law} PRIVATE cadmus_fw_linux cadmus_warnings)
   set_target_properties(cadmus_spindle_${law} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON

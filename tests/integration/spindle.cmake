@@ -2,7 +2,7 @@
 # scenario run over a pty in lockstep through the PWM and encoder emulators, then the
 # recordings checked against independently recomputed loops and the table's claims.
 set(spindle_out ${PROJECT_BINARY_DIR}/tests/spindle-controllers)
-set(spindle_controllers pid pid_ccde sliding_mode hysteresis)
+set(spindle_controllers pid pid_ccde sliding_mode hysteresis fuzzy)
 set(spindle_checked "")
 # A fresh folder each run, so that the checks never read an earlier run's recordings.
 add_test(NAME spindle_clean

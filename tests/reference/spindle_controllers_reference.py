@@ -11,7 +11,7 @@ compare_controllers.py are taken of both and compared, and the table's claims ar
 checked against bounds derived from the encoder's resolution.
 
 usage: spindle_controllers_reference.py NAME=RECORDING.csv ...  (NAME: pid, pid_ccde,
-       sliding_mode, hysteresis)
+       sliding_mode, hysteresis, fuzzy)
 """
 import json
 import math
@@ -83,6 +83,35 @@ def hysteresis_law():
     return law
 
 
+def fuzzy_law():
+    """The incremental fuzzy PI as scenarios/spindle/README.md states it: error and its
+    change in counts, scaled by GE = 100 counts and GCE = 2 counts a period and clipped
+    to [-1, 1]; five triangles of half-width 0.5 at -1, -0.5, 0, 0.5, 1 on each; rule
+    output label = e label + ce label limited to +-2; product AND; weighted mean of the
+    singletons; torque change GU = 5 N m per rad/s x GCE counts a period."""
+    peaks = (-1.0, -0.5, 0.0, 0.5, 1.0)
+    gce = 2.0
+    gu = 5.0 * gce * SPEED_COUNT           # kp near zero = 5 N m per rad/s
+    ge = gu / (100.0 * T * SPEED_COUNT)    # ki near zero = 100 N m per rad
+    state = {"e": 0.0, "u": 0.0}
+
+    def grades(x):
+        x = min(max(x, -1.0), 1.0)
+        return [max(0.0, 1.0 - abs(x - p) / 0.5) for p in peaks]
+
+    def law(k, y):
+        e = (reference(k) - y) / SPEED_COUNT
+        ce = e - state["e"]
+        state["e"] = e
+        fired = [(ge_i * gc_j, 0.5 * min(max(i + j - 4, -2), 2))
+                 for i, ge_i in enumerate(grades(e / ge))
+                 for j, gc_j in enumerate(grades(ce / gce))]
+        out = sum(w * v for w, v in fired) / sum(w for w, _ in fired)
+        state["u"] = min(max(state["u"] + gu * out, TORQUE_MIN), TORQUE_MAX)
+        return state["u"]
+    return law
+
+
 def simulate(law):
     a = math.exp(-B * T / J)
     t, w_out, torque_out = [0.0], [0.0], [0.0]
@@ -106,13 +135,14 @@ def simulate(law):
 
 
 LAWS = {"pid": pi_law, "pid_ccde": pi_law, "sliding_mode": sliding_mode_law,
-        "hysteresis": hysteresis_law}
+        "hysteresis": hysteresis_law, "fuzzy": fuzzy_law}
 # The ODE plant and this script agree to rounding unless a floor() of the encoder lands
 # within rounding of a bin edge; 1e-6 rpm is far above rounding and far below one count.
 # The difference equation for theta has a double pole at z = 1, so its rounding grows
 # with k^2 and can move a bin edge: one count more or less in one period moves the PI's
 # torque by kp x 1.534 rad/s = 3.07 N m for 1 ms, the speed by 3.07 x T / J = 0.42 rpm.
-AGREEMENT_RPM = {"pid": 1e-6, "sliding_mode": 1e-6, "hysteresis": 1e-6, "pid_ccde": 0.5}
+AGREEMENT_RPM = {"pid": 1e-6, "sliding_mode": 1e-6, "hysteresis": 1e-6, "fuzzy": 1e-6,
+                 "pid_ccde": 0.5}
 COUNT_RPM = SPEED_COUNT / RPM  # 14.6 rpm: the encoder's speed resolution
 # The speed one 25 ms, 10 N m pulse takes off an uncontrolled spindle: 10 x 0.025 / J.
 OPEN_LOOP_DROP_RPM = 10 * 0.025 / J / RPM
@@ -122,7 +152,7 @@ def check_claims(m, failures):
     def claim(ok, text):
         if not ok:
             failures.append(text)
-    for name in ("pid", "pid_ccde", "sliding_mode"):
+    for name in ("pid", "pid_ccde", "sliding_mode", "fuzzy"):
         if name in m:
             claim(m[name]["steady_max_rpm"] < COUNT_RPM,
                   f"{name}: steady error {m[name]['steady_max_rpm']:.2f} rpm above one count")
