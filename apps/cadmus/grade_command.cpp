@@ -83,6 +83,15 @@ class Redirect {
   int out_ = -1, err_ = -1;
 };
 
+// The first line of a log that reports an error, for the one-line summary.
+std::string first_error(const fs::path& log) {
+  std::ifstream in(log);
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("error") != std::string::npos) return line;
+  }
+  return "see the log";
+}
+
 struct Row {
   std::vector<std::string> values;  // of the varied names
   ScenarioOutcome outcome;
@@ -214,10 +223,12 @@ int grade_command(const GradeOptions& o) {
         rc = run_scenario_command(r);
       } catch (const std::exception& e) {
         fmt::print(stderr, "cadmus: error: {}\n", e.what());
-        row.outcome.status = "error";
       }
     }
-    if (row.outcome.status.empty()) row.outcome.status = "error";
+    if (row.outcome.status.empty()) {  // it did not run: say why, from its log
+      row.outcome.status = "error";
+      row.outcome.reason = first_error(log);
+    }
     fmt::print("{}{} (log {})\n", row.outcome.status, row.outcome.reason.empty() ? "" : ": " + row.outcome.reason,
                log.string());
     if (figures.empty()) figures = row.outcome.score;

@@ -102,6 +102,12 @@ if s_card:
     check("reference ranks above", score["mean_signal"] > s_signal,
           f"reference {score['mean_signal']:.3f} V > student {s_signal:.3f} V")
 
+# A controller that cannot start is a failed grade, with the reason on its line.
+p = subprocess.run([cadmus, "grade", scenario, "--out-dir", os.path.join(work, "grade_missing"),
+                    "--", "./no_such_controller", "{device}"], capture_output=True, text=True)
+check("grade: missing controller", p.returncode == 1 and "run 1/1: error" in p.stdout
+      and "cannot start controller './no_such_controller'" in p.stdout, p.stdout.splitlines()[0] if p.stdout else p.stderr)
+
 # One-axis mode: the elevation follows the satellite exactly from the first
 # step on (the record at t = 0 is the initial state, before any step).
 score1, record1, _ = run("azimuth_only", "--set", "axis_mode=1")
