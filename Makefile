@@ -20,8 +20,8 @@ build: configure
 # The main job: the most complete demo the project has, ending on its own: the
 # satellite-tracking antenna through one whole pass, the reference controller
 # over a pty pair as timing master, paced at 2.5x real time so the browser
-# monitor (its address is printed first) shows the pass as it happens; then
-# the score and where the recording is.
+# monitor (its address is printed first) shows the pass as it happens and then
+# its score for 15 s; then the score and where the recording is.
 PACE ?= 2.5
 run: build
 	@$(BUILD)/apps/cadmus/cadmus run scenarios/antenna/antenna_lockstep_pty.yaml \

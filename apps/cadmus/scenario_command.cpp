@@ -404,6 +404,11 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     options.outcome->steps = result.steps;
     for (const auto& f : resolved->score) options.outcome->score.push_back({f.name(), f.unit(), f.value()});
   }
+  if (monitor) {
+    std::vector<monitor::MonitorServer::ScoreLine> lines;
+    for (const auto& f : resolved->score) lines.push_back({f.name(), f.unit(), f.describe(), f.value()});
+    monitor->set_score(lines);
+  }
   if (monitor && spec->monitor.linger_s > 0) {
     fmt::print("monitor: serving the ended run for {} s more at {}\n", spec->monitor.linger_s, monitor->url());
     std::fflush(stdout);

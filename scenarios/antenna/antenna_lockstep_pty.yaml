@@ -33,6 +33,7 @@ score:
   mean_wind: {mean: wind_speed, unit: m/s}
 monitor:                           # served with --monitor (make run); the page's first plots
   enabled: false
+  linger: 15                       # the page shows the score for 15 s after the set
   plots: [[signal], [error_az, error_el], [motor_torque_az, motor_torque_el, wind_torque_az]]
 controller:
   command: [cadmus_antenna_controller, --serial, "{device}", --period, "0.005"]

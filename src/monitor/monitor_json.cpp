@@ -76,7 +76,16 @@ std::string layout_json(const run::RecordLayout& layout,
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
-std::string status_json(const run::LiveStatus& s, const MonitorCounters& counters) {
+std::string score_json(const std::vector<std::tuple<std::string, std::string, std::string, double>>& lines) {
+  json out = json::array();
+  for (const auto& [name, unit, what, value] : lines) {
+    out.push_back({{"name", name}, {"unit", unit}, {"what", what}, {"value", finite_or_null(value)}});
+  }
+  return out.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+std::string status_json(const run::LiveStatus& s, const MonitorCounters& counters,
+                        const std::string& score) {
   const auto steps = s.steps.load(std::memory_order_relaxed);
   const double sim = s.simulated_s.load(std::memory_order_relaxed);
   const double wall = s.wall_s.load(std::memory_order_relaxed);
@@ -99,7 +108,8 @@ std::string status_json(const run::LiveStatus& s, const MonitorCounters& counter
                {{"records", counters.records},
                 {"frames", counters.frames},
                 {"lost", counters.lost},
-                {"clients", counters.clients}}}}
+                {"clients", counters.clients}}},
+              {"score", json::parse(score)}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 

@@ -5,6 +5,7 @@
 #include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cadmus/monitor/monitor_server.hpp"
@@ -33,7 +34,11 @@ struct MonitorCounters {
 };
 
 // GET /api/status and the stream's status events.
-std::string status_json(const run::LiveStatus& status, const MonitorCounters& counters);
+// `score` is JSON already: "null" while running, the score_json array once ended.
+std::string status_json(const run::LiveStatus& status, const MonitorCounters& counters,
+                        const std::string& score = "null");
+// [{"name", "unit", "what", "value"}, ...] from (name, unit, what, value) lines.
+std::string score_json(const std::vector<std::tuple<std::string, std::string, std::string, double>>& lines);
 
 // One frame from MonitorSink: {"t", "t0", "n", "v", "lo", "hi"}; non-finite values are null.
 std::string frame_json(std::span<const double> frame, std::size_t columns);

@@ -18,7 +18,9 @@
 #include <cstring>
 #include <deque>
 #include <nlohmann/json.hpp>
+#include <mutex>
 #include <thread>
+#include <tuple>
 
 #include "access_token.hpp"
 #include "cadmus/error.hpp"
@@ -182,6 +184,8 @@ struct MonitorServer::Impl {
   std::vector<double> frame;
   MonitorCounters counters;
   std::int64_t next_status_ns = 0;
+  std::mutex score_mutex;  // set_score from the run's thread, read by this one
+  std::string score_text = "null";
 
   Impl(MonitorOptions o, const run::RecordLayout& l, const std::vector<plant::VariableInfo>& v,
        run::CommandQueue& q, const run::LiveStatus& s)
@@ -230,7 +234,12 @@ std::string MonitorServer::Impl::status_text() {
   counters.clients = static_cast<std::uint64_t>(std::count_if(
       connections.begin(), connections.end(),
       [](const auto& c) { return c->mode == Connection::Mode::streaming && !c->dead; }));
-  return status_json(status, counters);
+  std::string score;
+  {
+    std::lock_guard lock(score_mutex);
+    score = score_text;
+  }
+  return status_json(status, counters, score);
 }
 
 void MonitorServer::Impl::loop() {
@@ -559,6 +568,14 @@ std::string MonitorServer::url() const {
 }
 
 const std::string& MonitorServer::token() const noexcept { return impl_->token; }
+
+void MonitorServer::set_score(const std::vector<ScoreLine>& score) {
+  std::vector<std::tuple<std::string, std::string, std::string, double>> lines;
+  for (const auto& l : score) lines.emplace_back(l.name, l.unit, l.what, l.value);
+  const auto text = score_json(lines);
+  std::lock_guard lock(impl_->score_mutex);
+  impl_->score_text = text;
+}
 
 void MonitorServer::stop() {
   if (!impl_->thread.joinable()) return;

@@ -2,7 +2,8 @@
 // antenna scenario with its reference controller over a pty, paced, serving the monitor.
 // The page must open on the antenna's 3D view with every value it binds present in the
 // run, plot the signal strength as the controller locks on, and the run must finish by
-// itself (the satellite sets). A screenshot lands in CADMUS_BROWSER_OUT. Every wait is
+// itself (the satellite sets), after which the page shows the run's score. Screenshots
+// land in CADMUS_BROWSER_OUT. Every wait is
 // bounded. Run by ctest (tests/integration/monitor.cmake).
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
@@ -64,16 +65,18 @@ test('the antenna demo: the monitor shows the pass, the run finishes on the set'
   // The wind blows and the satellite climbs while we watch.
   await page.waitForFunction(() => window.cadmusMonitor.latest('theta_ref') > 0.3, null, { timeout: 60_000 });
   await page.screenshot({ path: path.join(out, 'monitor-antenna.png'), fullPage: true });
+  // At the set the run ends and the page shows its score while the monitor lingers.
+  await page.waitForSelector('#score-panel:not([hidden]) tr[data-score="mean_signal"]', { timeout: 120_000 });
+  const shown = await page.textContent('#score-table tr[data-score="mean_signal"] td');
+  assert.match(shown, /^9\.9\d* V$/);
+  await page.screenshot({ path: path.join(out, 'monitor-antenna-score.png'), fullPage: true });
   assert.deepEqual(problems, [], 'no script errors on the page');
-  // The rest of the pass runs without the page: headless Chromium draws in software,
-  // and on two cores that would slow the run it watches.
-  await context.close();
-  context = undefined;
 
   let timer;
   const code = await Promise.race([exited, new Promise((r) => { timer = setTimeout(() => r('timeout'), 120_000); })]);
   clearTimeout(timer);  // else node waits for it before it exits
   assert.equal(code, 0, output);
   assert.match(output, /run finished: finish condition 'satellite_set > 0' holds/);
+  assert.match(output, /monitor: serving the ended run for 15 s more/);
   assert.match(output, /mean_signal +9\.\d+ V/);
 });

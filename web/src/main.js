@@ -7,6 +7,7 @@ import { EventList } from './events.js';
 import { PlotPanel } from './plots.js';
 import { loadSettings, saveSettings } from './settings.js';
 import { FrameStore } from './store.js';
+import { ScorePanel } from './score.js';
 import { TimingPanel } from './timing.js';
 import { VariableTable } from './variables.js';
 import { antenna } from './view3d/antenna.js';
@@ -80,6 +81,7 @@ async function start() {
 
   const controls = new Controls(layout, latestOf);
   const timing = new TimingPanel($('timing-table').tBodies[0], $('hist-compute'), $('hist-latency'));
+  const score = new ScorePanel($('score-panel'), $('score-table').tBodies[0]);
   const events = new EventList($('event-list'));
   new View3D(
     { panel: $('view3d-panel'), view: $('view3d'), kind: $('view3d-kind'), bindings: $('view3d-bindings'), missing: $('view3d-missing') },
@@ -106,6 +108,7 @@ async function start() {
       connected = true;
       showRunState(s, true);
       timing.update(s);
+      score.update(s);
     },
     open() {
       connected = true;

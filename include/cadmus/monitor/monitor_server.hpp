@@ -56,6 +56,13 @@ class MonitorServer {
   // to print for the user.
   [[nodiscard]] std::string url() const;
   [[nodiscard]] const std::string& token() const noexcept;  // empty when none is required
+  // The run's score once it has ended ([{name, unit, value, what}], value NaN for
+  // none), shown by the page; may be called from any thread.
+  struct ScoreLine {
+    std::string name, unit, what;
+    double value;
+  };
+  void set_score(const std::vector<ScoreLine>& score);
   // Closes every connection and joins the thread; idempotent.
   void stop();
 
