@@ -2,6 +2,8 @@
 // static files, malformed requests, and the token rule.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -107,6 +109,21 @@ TEST(MonitorServer, StatusNamesHowTheRunEnded) {
   const auto j = body_json(http(m.port(), "GET", "/api/status"));
   EXPECT_EQ(j["status"], "stopped");
   EXPECT_EQ(j["ended"], true);
+}
+
+TEST(MonitorServer, StatusCarriesTheScoreOnceSet) {
+  Running m;
+  EXPECT_TRUE(body_json(http(m.port(), "GET", "/api/status"))["score"].is_null());
+  m.server.set_score({{"mean_signal", "V", "mean of signal", 9.5},
+                      {"empty", "", "mean of x from 9 s", std::numeric_limits<double>::quiet_NaN()}});
+  const auto score = body_json(http(m.port(), "GET", "/api/status"))["score"];
+  ASSERT_TRUE(score.is_array());
+  ASSERT_EQ(score.size(), 2u);
+  EXPECT_EQ(score[0]["name"], "mean_signal");
+  EXPECT_EQ(score[0]["unit"], "V");
+  EXPECT_EQ(score[0]["what"], "mean of signal");
+  EXPECT_DOUBLE_EQ(score[0]["value"].get<double>(), 9.5);
+  EXPECT_TRUE(score[1]["value"].is_null());
 }
 
 TEST(MonitorServer, ServesTheUiFilesAndNothingOutsideTheirFolder) {
