@@ -16,8 +16,10 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
+import time
 
 cadmus, scenarios, work = sys.argv[1:4]
 os.makedirs(work, exist_ok=True)
@@ -39,6 +41,23 @@ def run(tag, *extra, scenario_file=scenario):
     check(tag + " exit", p.returncode == 0, f"status {p.returncode}; {p.stdout[-400:]} {p.stderr[-400:]}")
     with open(score_file) as f:
         return json.load(f), record, p.stdout
+
+
+def variant(name, *replacements, cut_at=None):
+    """A copy of the scenario in the work folder, its plant named by absolute
+    path, with text replaced (and cut before `cut_at`); returns its path."""
+    with open(scenario) as f:
+        text = f.read()
+    text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
+    for old, new in replacements:
+        assert old in text, old
+        text = text.replace(old, new)
+    if cut_at:
+        text = text[:text.index(cut_at)]
+    path = os.path.join(work, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
 
 
 def column(record, name):
@@ -116,16 +135,11 @@ check("one axis: elevation exact", max(abs(v) for v in column(record1, "error_el
 check("one axis: signal", score1["mean_signal"] > 9.5, f"{score1['mean_signal']:.4f} V")
 
 # A 10 ms sampling period (solver: {step: 0.01} keeps the 0.1 ms internal step).
-slow = os.path.join(work, "antenna_10ms.yaml")
-with open(scenario) as f:
-    text = f.read()
-text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
-text = text.replace("solver: {step: 0.005}", "solver: {step: 0.01}")
-text = text.replace('--period, "0.005"', '--period, "0.01"')
-with open(slow, "w") as f:
-    f.write(text)
+slow = variant("antenna_10ms.yaml", ("solver: {step: 0.005}", "solver: {step: 0.01}"),
+               ('--period, "0.005"', '--period, "0.01"'))
 score10, record10, out10 = run("period_10ms", scenario_file=slow)
 check("10 ms steps", "15520 steps of 0.01 s" in out10, "15520 steps of 0.01 s in the summary")
+check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
 
 # The orbit is a set of parameters: a steeper, slower orbit gives another pass,
 # run to its own set; one that never rises is refused before the run, named.
@@ -138,18 +152,11 @@ p = subprocess.run([cadmus, "run", scenario, "--check", "--set", "altitude=100e3
                     "--set", "node_longitude=1.5707963"], capture_output=True, text=True)
 check("orbit that never rises", p.returncode == 1 and "the orbit never rises" in p.stderr,
       f"status {p.returncode}: {p.stderr.strip()}")
-check("10 ms signal", score10["mean_signal"] > 9.0, f"{score10['mean_signal']:.4f} V > 9 V")
 
 # The same pass over UDP on loopback (one datagram per period carries both
 # torques and the five reads): the same figures to the last digit.
-udp = os.path.join(work, "antenna_udp.yaml")
-with open(scenario) as f:
-    text = f.read()
-text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
-text = text.replace("link: {transport: serial, device: pty, baud: 115200}", "link: {transport: udp, port: 0}")
-text = text.replace('--serial, "{device}"', '--udp, "127.0.0.1:{port}"')
-with open(udp, "w") as f:
-    f.write(text)
+udp = variant("antenna_udp.yaml", ("link: {transport: serial, device: pty, baud: 115200}", "link: {transport: udp, port: 0}"),
+              ('--serial, "{device}"', '--udp, "127.0.0.1:{port}"'))
 score_udp, _, out_udp = run("udp", scenario_file=udp)
 check("udp link", "link udp" in out_udp, "the run went over UDP")
 check("udp: same pass", score_udp == score, f"{score_udp} vs {score}")
@@ -157,15 +164,7 @@ check("udp: same pass", score_udp == score, f"{score_udp} vs {score}")
 # A controller started by hand, as a board is: without `controller:` the run
 # waits for the first commands past the stall timeout (5 s) and prints the
 # device to connect to; the result is the same pass to the last digit.
-import re
-import time
-external = os.path.join(work, "antenna_external.yaml")
-with open(scenario) as f:
-    text = f.read()
-text = text[:text.index("controller:\n  command")]
-text = text.replace("plant: antenna.yaml", "plant: " + os.path.join(scenarios, "antenna", "antenna.yaml"))
-with open(external, "w") as f:
-    f.write(text)
+external = variant("antenna_external.yaml", cut_at="controller:\n  command")
 ext_score = os.path.join(work, "external.json")
 sim = subprocess.Popen([cadmus, "run", external, "--score-json", ext_score], stdout=subprocess.PIPE,
                        stderr=subprocess.STDOUT, text=True)
