@@ -227,6 +227,8 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   if (options.duration_s > 0) spec->duration_s = options.duration_s;
   if (!options.record_csv.empty()) spec->record.file = options.record_csv;
   if (options.seed) spec->seed = *options.seed;
+  if (options.monitor) spec->monitor.enabled = true;
+  if (options.no_monitor) spec->monitor.enabled = false;
   if (options.pace >= 0.0) {
     if (spec->clock.mode != scenario::ClockMode::lockstep) {
       throw Error(ErrorCode::invalid_argument, "--pace applies to a lockstep clock only; " +
@@ -261,6 +263,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   }
   for (const auto& s : late_sets) apply_set(*plant, s);
   plant->refresh_outputs();  // the first record agrees with what was set
+  const auto layout = run::record_layout(*spec, *plant, *resolved);
+  const auto first_plots = layout.columns.empty() ? decltype(default_plots(*spec, layout)){}
+                                                  : default_plots(*spec, layout);
   if (options.check_only) {
     fmt::print("{}: ok (plant '{}')\n", options.file, plant->name());
     return 0;
@@ -272,7 +277,6 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     map = std::make_unique<link::RegisterMap>(register_specs(*spec));
     link = open_link(*spec, *map);
   }
-  const auto layout = run::record_layout(*spec, *plant, *resolved);
   // Every recording is the binary log (readable after a crash, docs/recording.md);
   // a .csv is also written as the run goes, a .mat or .dat exported from the
   // log at the end.
@@ -300,8 +304,6 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   run::LiveStatus live;
   run::CommandQueue commands;
   std::unique_ptr<monitor::MonitorServer> monitor;
-  if (options.monitor) spec->monitor.enabled = true;
-  if (options.no_monitor) spec->monitor.enabled = false;
   if (options.monitor_port >= 0) spec->monitor.port = options.monitor_port;
   if (spec->monitor.enabled) {
     monitor::MonitorOptions mo;
@@ -310,7 +312,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     mo.token = spec->monitor.token;
     mo.stream_rate_hz = spec->monitor.rate_hz;
     mo.web_root = CADMUS_WEB_ROOT;
-    mo.default_plots = default_plots(*spec, layout);
+    mo.default_plots = first_plots;
     for (const auto& b : spec->link.registers) {
       if (b.spec.direction == link::Direction::sensor) {
         mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});

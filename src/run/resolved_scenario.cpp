@@ -284,7 +284,8 @@ void Resolver::events(ResolvedScenario& r) {
 }
 
 void Resolver::record(ResolvedScenario& r) {
-  if (spec_.record.file.empty()) return;
+  // The monitor streams the record's columns: it needs them without a file too.
+  if (spec_.record.file.empty() && !spec_.monitor.enabled) return;
   if (spec_.record.variables.empty()) {
     for (const auto& e : plant::recordable_elements(plant_)) {
       r.record.push_back({e.name, plant_.handle(e.variable, e.element), e.variable});

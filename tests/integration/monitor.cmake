@@ -7,6 +7,13 @@ add_executable(monitor_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/monitor_fixtu
 target_link_libraries(monitor_fixture PRIVATE cadmus_core cadmus_warnings)
 target_include_directories(monitor_fixture PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
+# The monitor on a run that records nothing still streams the plant's variables.
+add_test(NAME monitor_without_recording
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/monitor_no_record.py
+          $<TARGET_FILE:cadmus> ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_monitor_no_record.yaml)
+set_tests_properties(monitor_without_recording PROPERTIES LABELS integration
+  ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache")
+
 find_program(CADMUS_NODE node)
 find_program(CADMUS_CHROMIUM NAMES chromium chromium-browser PATHS /usr/bin)
 if(NOT CADMUS_NODE OR NOT CADMUS_CHROMIUM OR NOT TARGET cadmus_web)
