@@ -62,6 +62,9 @@ score:              # table (cart) and motor position errors over the whole run
   max_error_z: {max_abs: error_z, unit: m}
   rms_motor_error_z: {rms: motor_error_z, unit: m}
 
+monitor:                           # served with --monitor; the page's first plots
+  enabled: false
+  plots: [[x_ref, pos_x, y_ref, pos_y], [error_x, error_y, error_z], [torque_x, torque_y, torque_z]]
 controller:
   command: [cadmus_cnc_axis_controller, --serial, "{device}"]
   exit_timeout: 5

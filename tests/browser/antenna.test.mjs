@@ -6,43 +6,26 @@
 // land in CADMUS_BROWSER_OUT. Every wait is
 // bounded. Run by ctest (tests/integration/monitor.cmake).
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { launchChromium, setting } from './browser_support.mjs';
+import { exitWithin, launchChromium, setting, startCadmus } from './browser_support.mjs';
 
 test('the antenna demo: the monitor shows the pass, the run finishes on the set', { timeout: 280_000 }, async (t) => {
   const out = setting('CADMUS_BROWSER_OUT');
   // Pace 6: the 155 s pass takes about 26 s of wall time, long enough to look at.
-  const child = spawn(setting('CADMUS_EXE'),
-    ['run', setting('CADMUS_ANTENNA_SCENARIO'), '--monitor', '--pace', '6', '--record', path.join(out, 'antenna.csv')],
-    { stdio: ['ignore', 'pipe', 'pipe'] });
-  let output = '';
-  child.stdout.on('data', (c) => { output += c; });
-  child.stderr.on('data', (c) => { output += c; });
-  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const run = startCadmus(['run', setting('CADMUS_ANTENNA_SCENARIO'), '--monitor', '--pace', '6',
+    '--record', path.join(out, 'antenna.csv')]);
   const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
   let context;
   t.after(async () => {
     await context?.close().catch(() => {});
-    if (child.exitCode === null) child.kill('SIGTERM');
+    if (run.child.exitCode === null) run.child.kill('SIGTERM');
     rmSync(profile, { recursive: true, force: true });
   });
-  const url = await new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`no monitor URL in 150 s:\n${output}`)), 150_000);
-    const poll = setInterval(() => {
-      const m = output.match(/monitor: (http:\/\/\S+)/);
-      if (m) {
-        clearTimeout(timer);
-        clearInterval(poll);
-        resolve(m[1]);
-      }
-    }, 50);
-    exited.then((code) => reject(new Error(`cadmus exited (${code}) before its URL:\n${output}`)));
-  });
+  const url = await run.url;
   context = await launchChromium(profile);
   const page = context.pages()[0] || (await context.newPage());
   const problems = [];
@@ -72,11 +55,9 @@ test('the antenna demo: the monitor shows the pass, the run finishes on the set'
   await page.screenshot({ path: path.join(out, 'monitor-antenna-score.png'), fullPage: true });
   assert.deepEqual(problems, [], 'no script errors on the page');
 
-  let timer;
-  const code = await Promise.race([exited, new Promise((r) => { timer = setTimeout(() => r('timeout'), 120_000); })]);
-  clearTimeout(timer);  // else node waits for it before it exits
-  assert.equal(code, 0, output);
-  assert.match(output, /run finished: finish condition 'satellite_set > 0' holds/);
-  assert.match(output, /monitor: serving the ended run for 15 s more/);
-  assert.match(output, /mean_signal +9\.\d+ V/);
+  const code = await exitWithin(run, 120_000);
+  assert.equal(code, 0, run.output());
+  assert.match(run.output(), /run finished: finish condition 'satellite_set > 0' holds/);
+  assert.match(run.output(), /monitor: serving the ended run for 15 s more/);
+  assert.match(run.output(), /mean_signal +9\.\d+ V/);
 });

@@ -1,5 +1,6 @@
 // What the browser tests share: their settings from ctest's environment, and
 // Debian's Chromium driven by playwright-core with the flags this machine needs.
+import { spawn } from 'node:child_process';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 
@@ -25,4 +26,41 @@ export function launchChromium(profile) {
     args: chromiumFlags,
     viewport: { width: 1500, height: 950 },
   });
+}
+
+// Starts `cadmus ARGS...` (a run with --monitor) in `cwd`; resolves `url` once it
+// prints the monitor's address. `exited` resolves with the exit code, `output()` is
+// everything it printed.
+export function startCadmus(args, cwd) {
+  const child = spawn(setting('CADMUS_EXE'), args, { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  child.stdout.on('data', (c) => { output += c; });
+  child.stderr.on('data', (c) => { output += c; });
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const url = new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no monitor URL in 150 s:\n${output}`)), 150_000);
+    const poll = setInterval(() => {
+      const m = output.match(/monitor: (http:\/\/\S+)/);
+      if (m) {
+        clearTimeout(timer);
+        clearInterval(poll);
+        resolve(m[1]);
+      }
+    }, 50);
+    exited.then((code) => {
+      clearTimeout(timer);
+      clearInterval(poll);
+      reject(new Error(`cadmus exited (${code}) before its URL:\n${output}`));
+    });
+  });
+  return { child, url, exited, output: () => output };
+}
+
+// Resolves with the exit code, or 'timeout' after `ms`; leaves no timer behind
+// (node would wait for it before it exits).
+export async function exitWithin(run, ms) {
+  let timer;
+  const code = await Promise.race([run.exited, new Promise((r) => { timer = setTimeout(() => r('timeout'), ms); })]);
+  clearTimeout(timer);
+  return code;
 }

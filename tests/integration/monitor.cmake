@@ -38,3 +38,12 @@ set_tests_properties(browser_antenna_demo PROPERTIES
   LABELS "browser;slow"
   TIMEOUT 300
   ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_ANTENNA_SCENARIO=${PROJECT_SOURCE_DIR}/scenarios/antenna/antenna_lockstep_pty.yaml;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")
+
+# The CNC part (the build-tree scenario and forces of cnc.cmake) watched in Chromium.
+add_test(NAME browser_cnc_part
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/cnc.test.mjs)
+set_tests_properties(browser_cnc_part PROPERTIES
+  LABELS browser
+  TIMEOUT 300
+  FIXTURES_REQUIRED cnc_forces
+  ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_CNC_DIR=${PROJECT_BINARY_DIR}/tests/cnc;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")
