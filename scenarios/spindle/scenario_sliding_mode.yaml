@@ -31,5 +31,8 @@ score:
   speed_max_cutting: {max: speed_rpm, from: 8}
   peak_torque: {max_abs: motor_torque}
 record: {file: spindle_sliding_mode.csv}
+monitor:                           # served with --monitor; the page's first plots
+  enabled: false
+  plots: [[speed_rpm], [torque_command, motor_torque, load_torque]]
 controller:
   command: [cadmus_spindle_sliding_mode, --serial, "{device}"]
