@@ -239,6 +239,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   if (!options.controller.empty()) {
     if (!spec->controller) spec->controller = scenario::ControllerSpec{};
     spec->controller->command = options.controller;
+    spec->controller->working_dir = fs::current_path().string();
   }
   auto plant = load_plant(*spec);
   if (!plant) return 1;
@@ -326,7 +327,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   if (spec->controller) {
     controller = std::make_unique<run::ControllerProcess>(
         spec->controller->command, link.device, link.port,
-        spec->folder.empty() ? std::string(".") : spec->folder);
+        !spec->controller->working_dir.empty() ? spec->controller->working_dir
+        : spec->folder.empty()                 ? std::string(".")
+                                               : spec->folder);
   }
   if (spec->clock.start_timeout_s < 0.0) {
     spec->clock.start_timeout_s = spec->controller ? spec->clock.stall_timeout_s : 0.0;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "cadmus/error.hpp"
 #include "plantdef/yaml_reader.hpp"
 
 namespace cadmus::scenario {
@@ -307,6 +308,18 @@ void Parser::registers(const YAML::Node& n, LinkSpec& l) {
   if (!expect_map(n, "registers")) return;
   for (auto it = n.begin(); it != n.end(); ++it) {
     if (auto r = register_binding(it->first, it->second)) l.registers.push_back(*r);
+  }
+  // The register map's own checks (ids, overlaps, names, encodings), one register
+  // more at a time, so that the first one it refuses is named where it was written.
+  std::vector<link::RegisterSpec> specs;
+  for (const auto& r : l.registers) {
+    specs.push_back(r.spec);
+    try {
+      link::RegisterMap check(specs);
+    } catch (const Error& e) {
+      diagnostics().error(r.where, e.what());
+      return;
+    }
   }
 }
 

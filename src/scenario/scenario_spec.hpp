@@ -143,6 +143,9 @@ struct ControllerSpec {
   std::vector<std::string> command;  // {device} and {port} are replaced
   Location where;
   double exit_timeout_s = 5.0;
+  // Where it runs: empty for the scenario's folder (a command written in the
+  // scenario); a command given on the command line runs where it was typed.
+  std::string working_dir;
 };
 
 struct MonitorSpec {

@@ -109,8 +109,10 @@ if len(card) == 2:
 # with its feed-forward and friction compensation, above it.
 student = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "controllers", "antenna_student.py")
 student_dir = os.path.join(work, "grade_student")
+# Given by a path relative to where grade is typed, as an instructor would.
 p = subprocess.run([cadmus, "grade", scenario, "--out-dir", student_dir, "--title", "student",
-                    "--", sys.executable, student, "{device}"], capture_output=True, text=True)
+                    "--", sys.executable, os.path.basename(student), "{device}"],
+                   capture_output=True, text=True, cwd=os.path.dirname(student))
 check("student exit", p.returncode == 0, f"status {p.returncode}; {p.stdout[-300:]}")
 with open(os.path.join(student_dir, "scorecard.csv")) as f:
     s_card = list(csv.DictReader(f))

@@ -39,3 +39,10 @@ add_test(NAME record_sigkill_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_sigkill.sh $<TARGET_FILE:cadmus>
           ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_realtime_long.yaml ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(record_sigkill_run PROPERTIES LABELS "integration;slow" TIMEOUT 60)
+
+# docs/scenario-format.md's complete example is a valid scenario.
+add_test(NAME docs_example_scenario
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/docs_example_scenario.sh $<TARGET_FILE:cadmus>
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/docs-example)
+set_tests_properties(docs_example_scenario PROPERTIES LABELS integration
+  ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache")
