@@ -86,7 +86,9 @@ class Redirect {
 // The first line of a log that reports an error, for the one-line summary.
 std::string first_error(const fs::path& log) {
   std::ifstream in(log);
+  const std::string prefix = "cadmus: error: ";
   for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
     if (line.find("error") != std::string::npos) return line;
   }
   return "see the log";
@@ -185,6 +187,35 @@ void write_csv(const fs::path& file, const std::vector<Axis>& axes, const std::v
   if (!out) throw Error(ErrorCode::invalid_argument, "cannot write '" + file.string() + "'");
 }
 
+// The options of run i: the scenario, the controller, the varied values.
+ScenarioRunOptions run_options(const GradeOptions& o, const std::vector<Axis>& axes,
+                               const std::vector<std::string>& values, const fs::path& dir, std::size_t i) {
+  ScenarioRunOptions r;
+  r.file = o.scenario;
+  r.controller = o.controller;
+  r.no_monitor = true;
+  r.record_csv = (dir / fmt::format("run-{}.csv", i + 1)).string();
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].name == "seed") {
+      r.seed = std::stoull(values[a]);
+    } else {
+      r.sets.push_back(axes[a].name + "=" + values[a]);
+    }
+  }
+  return r;
+}
+
+// One run (or check) with its printout in `log`; its exit status.
+int run_logged(const ScenarioRunOptions& r, const fs::path& log) {
+  Redirect to(log);
+  try {
+    return run_scenario_command(r);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "cadmus: error: {}\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int grade_command(const GradeOptions& o) {
@@ -196,35 +227,27 @@ int grade_command(const GradeOptions& o) {
   std::vector<Row> rows;
   std::vector<ScenarioOutcome::Figure> figures;
   int worst = 0;
+  // Every combination is checked first (names, values, the scenario), so that a
+  // mistyped --vary fails at once instead of once per run.
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    ScenarioRunOptions r;
-    r.file = o.scenario;
-    r.controller = o.controller;
-    r.no_monitor = true;
-    r.record_csv = (dir / fmt::format("run-{}.csv", i + 1)).string();
-    std::string label;
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      label += (label.empty() ? "" : " ") + axes[a].name + "=" + runs[i][a];
-      if (axes[a].name == "seed") {
-        r.seed = std::stoull(runs[i][a]);
-      } else {
-        r.sets.push_back(axes[a].name + "=" + runs[i][a]);
-      }
+    auto check = run_options(o, axes, runs[i], dir, i);
+    check.check_only = true;
+    const fs::path log = dir / "check.log";
+    if (run_logged(check, log) != 0) {
+      fmt::print(stderr, "cadmus: error: {} (log {})\n", first_error(log), log.string());
+      return 1;
     }
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    auto r = run_options(o, axes, runs[i], dir, i);
+    std::string label;
+    for (std::size_t a = 0; a < axes.size(); ++a) label += (label.empty() ? "" : " ") + axes[a].name + "=" + runs[i][a];
     Row row{runs[i], {}};
     r.outcome = &row.outcome;
     const fs::path log = dir / fmt::format("run-{}.log", i + 1);
     fmt::print("run {}/{}{}{}: ", i + 1, runs.size(), label.empty() ? "" : " ", label);
     std::fflush(stdout);
-    int rc = 1;
-    {
-      Redirect to(log);
-      try {
-        rc = run_scenario_command(r);
-      } catch (const std::exception& e) {
-        fmt::print(stderr, "cadmus: error: {}\n", e.what());
-      }
-    }
+    const int rc = run_logged(r, log);
     if (row.outcome.status.empty()) {  // it did not run: say why, from its log
       row.outcome.status = "error";
       row.outcome.reason = first_error(log);

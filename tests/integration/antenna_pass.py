@@ -129,6 +129,12 @@ p = subprocess.run([cadmus, "grade", scenario, "--out-dir", os.path.join(work, "
 check("grade: missing controller", p.returncode == 1 and "run 1/1: error" in p.stdout
       and "cannot start controller './no_such_controller'" in p.stdout, p.stdout.splitlines()[0] if p.stdout else p.stderr)
 
+# A mistyped --vary is refused before any run, named.
+p = subprocess.run([cadmus, "grade", scenario, "--vary", "wind_sed=1,2", "--out-dir", os.path.join(work, "grade_typo")],
+                   capture_output=True, text=True)
+check("grade: mistyped vary", p.returncode == 1 and "has no variable 'wind_sed'" in p.stderr
+      and not os.path.exists(os.path.join(work, "grade_typo", "run-1.log")), p.stderr.strip())
+
 # One-axis mode: the elevation follows the satellite exactly from the first
 # step on (the record at t = 0 is the initial state, before any step).
 score1, record1, _ = run("azimuth_only", "--set", "axis_mode=1")
