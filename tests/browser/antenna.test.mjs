@@ -6,33 +6,17 @@
 // land in CADMUS_BROWSER_OUT. Every wait is
 // bounded. Run by ctest (tests/integration/monitor.cmake).
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { exitWithin, launchChromium, setting, startCadmus } from './browser_support.mjs';
+import { exitWithin, openMonitor, setting, startCadmus } from './browser_support.mjs';
 
 test('the antenna demo: the monitor shows the pass, the run finishes on the set', { timeout: 280_000 }, async (t) => {
   const out = setting('CADMUS_BROWSER_OUT');
   // Pace 6: the 155 s pass takes about 26 s of wall time, long enough to look at.
   const run = startCadmus(['run', setting('CADMUS_ANTENNA_SCENARIO'), '--monitor', '--pace', '6',
     '--record', path.join(out, 'antenna.csv')]);
-  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
-  let context;
-  t.after(async () => {
-    await context?.close().catch(() => {});
-    if (run.child.exitCode === null) run.child.kill('SIGTERM');
-    rmSync(profile, { recursive: true, force: true });
-  });
-  const url = await run.url;
-  context = await launchChromium(profile);
-  const page = context.pages()[0] || (await context.newPage());
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.goto(url);
-
-  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  const { page, problems } = await openMonitor(t, run);
   assert.ok((await page.textContent('#plant-name')).startsWith('antenna'));
   // The view is chosen from the run's variables, and every binding is there.
   assert.equal(await page.inputValue('#view3d-kind'), 'antenna');

@@ -1,7 +1,9 @@
 // What the browser tests share: their settings from ctest's environment, and
 // Debian's Chromium driven by playwright-core with the flags this machine needs.
 import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { createRequire } from 'node:module';
+import os from 'node:os';
 import path from 'node:path';
 
 export function setting(name) {
@@ -63,4 +65,25 @@ export async function exitWithin(run, ms) {
   const code = await Promise.race([run.exited, new Promise((r) => { timer = setTimeout(() => r('timeout'), ms); })]);
   clearTimeout(timer);
   return code;
+}
+
+// Opens the run's monitor in a fresh headless Chromium, cleaned up (browser, profile,
+// the run if still going) when test `t` ends. Resolves with the page and the list of
+// script errors it raises.
+export async function openMonitor(t, run) {
+  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
+  let context;
+  t.after(async () => {
+    await context?.close().catch(() => {});
+    if (run.child.exitCode === null) run.child.kill('SIGTERM');
+    rmSync(profile, { recursive: true, force: true });
+  });
+  const url = await run.url;
+  context = await launchChromium(profile);
+  const page = context.pages()[0] || (await context.newPage());
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(url);
+  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  return { page, problems };
 }

@@ -5,33 +5,17 @@
 // three axes bound, see the table move along the part, and the run must finish.
 // A screenshot lands in CADMUS_BROWSER_OUT. Run by ctest (tests/integration/monitor.cmake).
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { exitWithin, launchChromium, setting, startCadmus } from './browser_support.mjs';
+import { exitWithin, openMonitor, setting, startCadmus } from './browser_support.mjs';
 
 test('the CNC part: the monitor opens on the machine and follows the tool path', { timeout: 280_000 }, async (t) => {
   const out = setting('CADMUS_BROWSER_OUT');
   // Pace 1.5: the 13.5 s part takes 9 s of wall time.
   const run = startCadmus(['run', 'scenario_part_heavy.yaml', '--monitor', '--pace', '1.5',
     '--record', path.join(out, 'cnc.csv')], setting('CADMUS_CNC_DIR'));
-  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
-  let context;
-  t.after(async () => {
-    await context?.close().catch(() => {});
-    if (run.child.exitCode === null) run.child.kill('SIGTERM');
-    rmSync(profile, { recursive: true, force: true });
-  });
-  const url = await run.url;
-  context = await launchChromium(profile);
-  const page = context.pages()[0] || (await context.newPage());
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.goto(url);
-
-  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  const { page, problems } = await openMonitor(t, run);
   assert.equal(await page.inputValue('#view3d-kind'), 'cnc');
   assert.equal((await page.textContent('#view3d-missing')).trim(), '');
   // The scenario's first plots: path and position, the errors, the torques.
