@@ -67,8 +67,9 @@ export async function exitWithin(run, ms) {
   return code;
 }
 
-// Opens the run's monitor in a fresh headless Chromium, cleaned up (browser, profile,
-// the run if still going) when test `t` ends. Resolves with the page and the list of
+// Opens the monitor of `run` ({child, url}: startCadmus's, or a fixture's) in a fresh
+// headless Chromium, cleaned up (browser, profile, the run if still going) when test
+// `t` ends; confirmation dialogs are accepted. Resolves with the page and the list of
 // script errors it raises.
 export async function openMonitor(t, run) {
   const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
@@ -83,6 +84,7 @@ export async function openMonitor(t, run) {
   const page = context.pages()[0] || (await context.newPage());
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
+  page.on('dialog', (d) => d.accept()); // "End the run now?"
   await page.goto(url);
   await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
   return { page, problems };

@@ -6,12 +6,10 @@
 // Run by ctest (tests/integration/monitor.cmake), which sets the CADMUS_* variables.
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
-import { mkdtempSync, rmSync } from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { launchChromium, setting } from './browser_support.mjs';
+import { openMonitor, setting } from './browser_support.mjs';
 
 
 // Starts the fixture and resolves with its URL once it has printed it (it compiles the
@@ -41,23 +39,9 @@ function startFixture(seconds) {
 
 test('the monitor plots a running plant, and the plant answers the UI', { timeout: 280_000 }, async (t) => {
   const fixture = startFixture(150);
-  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
-  let context;
-  t.after(async () => {
-    await context?.close().catch(() => {});
-    if (fixture.child.exitCode === null) fixture.child.kill('SIGTERM');
-    rmSync(profile, { recursive: true, force: true });
-  });
-  const url = await fixture.url;
-  context = await launchChromium(profile);
-  const page = context.pages()[0] || (await context.newPage());
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  page.on('dialog', (d) => d.accept()); // "End the run now?"
-  await page.goto(url);
+  const { page, problems } = await openMonitor(t, fixture);
 
   // Data arrives and is plotted: the first plot's points grow.
-  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
   const before = await page.evaluate(() => window.cadmusMonitor.plots.points(0));
   await page.waitForFunction((n) => window.cadmusMonitor.plots.points(0) > n + 10, before, { timeout: 20_000 });
   assert.equal(await page.textContent('#plant-name').then((s) => s.startsWith('spindle_ode')), true);
