@@ -191,9 +191,11 @@ void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::Reso
   if (!r.score.empty()) fmt::print("score:\n{}", run::score_table(r.score));
 }
 
-// The monitor's first plots, each name checked against what the records carry.
+// The monitor's first plots, each name checked against what the records carry;
+// none when nothing is recorded (the monitor is then not served either).
 std::vector<std::vector<std::string>> default_plots(const ScenarioSpec& s, const run::RecordLayout& layout) {
   std::vector<std::vector<std::string>> plots;
+  if (layout.columns.empty()) return plots;
   plantdef::Diagnostics d(s.file);
   for (const auto& plot : s.monitor.plots) {
     plots.emplace_back();
@@ -265,8 +267,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   for (const auto& s : late_sets) apply_set(*plant, s);
   plant->refresh_outputs();  // the first record agrees with what was set
   const auto layout = run::record_layout(*spec, *plant, *resolved);
-  const auto first_plots = layout.columns.empty() ? decltype(default_plots(*spec, layout)){}
-                                                  : default_plots(*spec, layout);
+  const auto first_plots = default_plots(*spec, layout);
   if (options.check_only) {
     fmt::print("{}: ok (plant '{}')\n", options.file, plant->name());
     return 0;

@@ -12,7 +12,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -217,21 +219,41 @@ TEST_F(ExecutiveRuns, ScriptedEventsActAtTheirStepAndAppearInTheRecording) {
 
 // An offline run owes no deadline, so a recorder that falls behind is waited
 // for, never dropped from: with a ring of 16 records, 20,000 steps all arrive.
-TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
+// The spindle scenario with every feature, without its link (and without the
+// events, whose faults name the link's registers), bound to its built plant
+// for a run in this process of `duration_s`.
+struct InProcessRun {
+  std::optional<cadmus::scenario::ScenarioSpec> spec;
+  cadmus::plant::Plant plant;
+  std::optional<cadmus::run::ResolvedScenario> resolved;
+};
+
+InProcessRun in_process_run(double duration_s) {
   const fs::path file = source_dir / "tests" / "scenarios" / "spindle_offline_everything.yaml";
   cadmus::plantdef::Diagnostics d(file.string());
   auto spec = cadmus::scenario::parse_scenario(file, d);
-  ASSERT_TRUE(spec && d.empty()) << d.format();
+  if (!spec || !d.empty()) throw std::runtime_error(d.format());
   spec->link = {};
-  spec->events.clear();  // its faults name registers of the link removed above
-  spec->duration_s = 20.0;
+  spec->events.clear();
+  spec->duration_s = duration_s;
   cadmus::plantdef::PlantSpec plant_spec;
-  ASSERT_TRUE(cadmus::plantdef::check_plant(fs::path(spec->folder) / spec->plant_file, d, plant_spec));
+  if (!cadmus::plantdef::check_plant(fs::path(spec->folder) / spec->plant_file, d, plant_spec)) {
+    throw std::runtime_error(d.format());
+  }
   auto options = cadmus::plantdef::default_build_options();
   options.cache_dir = work_dir / "cache";
-  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
-  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
-  ASSERT_TRUE(resolved) << d.format();
+  InProcessRun run{spec, cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object),
+                   std::nullopt};
+  run.resolved = cadmus::run::resolve_scenario(*run.spec, run.plant, d);
+  if (!run.resolved) throw std::runtime_error(d.format());
+  return run;
+}
+
+TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
+  auto run = in_process_run(20.0);
+  auto& spec = run.spec;
+  auto& plant = run.plant;
+  auto& resolved = run.resolved;
   cadmus::run::CsvRecorder recorder(work_dir / "backpressure.csv",
                                     cadmus::run::record_layout(*spec, plant, *resolved), plant.variables(),
                                     16);
@@ -249,20 +271,10 @@ TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
 // steps only when told to, a set command reaches the plant before the next
 // step and is logged as an event, stop ends the run. Every wait is bounded.
 TEST_F(ExecutiveRuns, CommandsPauseStepChangeAndStopARun) {
-  const fs::path file = source_dir / "tests" / "scenarios" / "spindle_offline_everything.yaml";
-  cadmus::plantdef::Diagnostics d(file.string());
-  auto spec = cadmus::scenario::parse_scenario(file, d);
-  ASSERT_TRUE(spec && d.empty()) << d.format();
-  spec->link = {};  // no link: the commands are the only input
-  spec->events.clear();
-  spec->duration_s = 1000.0;
-  cadmus::plantdef::PlantSpec plant_spec;
-  ASSERT_TRUE(cadmus::plantdef::check_plant(fs::path(spec->folder) / spec->plant_file, d, plant_spec));
-  auto options = cadmus::plantdef::default_build_options();
-  options.cache_dir = work_dir / "cache";
-  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
-  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
-  ASSERT_TRUE(resolved) << d.format();
+  auto run = in_process_run(1000.0);
+  auto& spec = run.spec;
+  auto& plant = run.plant;
+  auto& resolved = run.resolved;
   cadmus::run::CsvRecorder recorder(work_dir / "commands.csv",
                                     cadmus::run::record_layout(*spec, plant, *resolved), plant.variables());
   cadmus::run::CommandQueue commands;
