@@ -1,5 +1,5 @@
 # Benchmarks: the steppers (header-only) against Boost.Odeint, and a plant
-# generated from YAML (through cadmus_core) against the hand-written one.
+# generated from YAML (through the plant-definition layer) against the hand-written one.
 find_package(benchmark REQUIRED)
 find_package(Boost REQUIRED CONFIG)  # Boost.Odeint, header-only, the RK4 to compare with
 
@@ -9,7 +9,7 @@ target_include_directories(cadmus_bench PRIVATE ${PROJECT_SOURCE_DIR}/include
 # Imported targets' include directories are SYSTEM, so Boost's and the
 # benchmark library's headers are exempt from -Werror on ours.
 target_link_libraries(cadmus_bench PRIVATE benchmark::benchmark Boost::headers cadmus_warnings
-  cadmus_core)
+  cadmus_all)
 target_include_directories(cadmus_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(cadmus_bench PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
@@ -24,12 +24,12 @@ add_custom_target(bench
   COMMENT "Benchmarking the steppers on the CNC plant")
 
 # Lockstep steps per second against a raw ping-pong of the same bytes (bench/run_links.sh):
-# the real executive, links and spindle plant (cadmus_core), a controller thread on the
+# the real executive, links and spindle plant (the session library), a controller thread on the
 # firmware library and its Linux HAL (cadmus_fw_linux). A plain timed loop, no framework.
 find_package(Threads REQUIRED)
 add_executable(cadmus_bench_links bench_links.cpp link_lockstep.cpp link_raw_pingpong.cpp)
 target_include_directories(cadmus_bench_links PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cadmus_bench_links PRIVATE cadmus_core cadmus_fw_linux Threads::Threads cadmus_warnings)
+target_link_libraries(cadmus_bench_links PRIVATE cadmus_all cadmus_fw_linux Threads::Threads cadmus_warnings)
 target_compile_definitions(cadmus_bench_links PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_custom_target(bench_links
@@ -52,7 +52,7 @@ add_custom_target(bench_realtime
 # load (bench/run_recorder.sh DURATION_S; BENCHMARKS.md "Recorder"). A plain timed run.
 add_executable(cadmus_bench_recorder bench_recorder.cpp)
 target_include_directories(cadmus_bench_recorder PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(cadmus_bench_recorder PRIVATE cadmus_core Threads::Threads cadmus_warnings)
+target_link_libraries(cadmus_bench_recorder PRIVATE cadmus_all Threads::Threads cadmus_warnings)
 add_custom_target(bench_recorder
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_recorder.sh 600 $<TARGET_FILE:cadmus_bench_recorder>
           ${CMAKE_CURRENT_BINARY_DIR}/recorder

@@ -5,7 +5,7 @@ include(GoogleTest)
 # allocation-counting test replace global operator new on its own.
 function(cadmus_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE cadmus_core cadmus_warnings GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE cadmus_all cadmus_warnings GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -66,7 +66,7 @@ add_test(NAME scipy_cont2discrete_reference
 set_tests_properties(scipy_cont2discrete_reference PROPERTIES
   FIXTURES_SETUP scipy_ref LABELS integration)
 add_executable(test_discretise_vs_scipy integration/test_discretise_vs_scipy.cpp)
-target_link_libraries(test_discretise_vs_scipy PRIVATE cadmus_core cadmus_warnings GTest::gtest)
+target_link_libraries(test_discretise_vs_scipy PRIVATE cadmus_all cadmus_warnings GTest::gtest)
 add_test(NAME discretise_vs_scipy COMMAND test_discretise_vs_scipy ${SCIPY_REF})
 set_tests_properties(discretise_vs_scipy PROPERTIES
   FIXTURES_REQUIRED scipy_ref LABELS integration)

@@ -1,8 +1,6 @@
 #include "grade_command.hpp"
 
-#include <fcntl.h>
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +10,8 @@
 #include <sstream>
 
 #include "cadmus/error.hpp"
-#include "scenario_command.hpp"
+#include "cadmus/session.hpp"
+#include "run_summary.hpp"
 
 namespace cadmus::app {
 namespace {
@@ -54,49 +53,16 @@ std::vector<std::vector<std::string>> combinations(const std::vector<Axis>& axes
   return out;
 }
 
-// The run's own printout goes to its log file, not the terminal.
-class Redirect {
- public:
-  explicit Redirect(const fs::path& log) {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    out_ = dup(1);
-    err_ = dup(2);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw Error(ErrorCode::invalid_argument, "cannot write '" + log.string() + "'");
-    dup2(fd, 1);
-    dup2(fd, 2);
-    close(fd);
-  }
-  ~Redirect() {
-    std::fflush(stdout);
-    std::fflush(stderr);
-    dup2(out_, 1);
-    dup2(err_, 2);
-    close(out_);
-    close(err_);
-  }
-  Redirect(const Redirect&) = delete;
-  Redirect& operator=(const Redirect&) = delete;
-
- private:
-  int out_ = -1, err_ = -1;
+// What a graded run ended with: its status (or "error" when it could not
+// run), why, and its score figures.
+struct Outcome {
+  std::string status, reason;
+  std::vector<run::ScoreValue> score;
 };
-
-// The first line of a log that reports an error, for the one-line summary.
-std::string first_error(const fs::path& log) {
-  std::ifstream in(log);
-  const std::string prefix = "cadmus: error: ";
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind(prefix, 0) == 0) return line.substr(prefix.size());
-    if (line.find("error") != std::string::npos) return line;
-  }
-  return "see the log";
-}
 
 struct Row {
   std::vector<std::string> values;  // of the varied names
-  ScenarioOutcome outcome;
+  Outcome outcome;
 };
 
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "-"; }
@@ -129,7 +95,7 @@ Summary summarise(const std::vector<Row>& rows, std::size_t figures) {
 
 // A Markdown table: readable as text, and renders as a table where Markdown does.
 std::string scorecard(const GradeOptions& o, const std::vector<Axis>& axes, const std::vector<Row>& rows,
-                      const std::vector<ScenarioOutcome::Figure>& figures) {
+                      const std::vector<run::ScoreValue>& figures) {
   std::string out = "# Scorecard" + (o.title.empty() ? "" : ": " + o.title) + "\n\n";
   out += "scenario: " + o.scenario + "\n";
   std::string command;
@@ -170,7 +136,7 @@ std::string scorecard(const GradeOptions& o, const std::vector<Axis>& axes, cons
 }
 
 void write_csv(const fs::path& file, const std::vector<Axis>& axes, const std::vector<Row>& rows,
-               const std::vector<ScenarioOutcome::Figure>& figures) {
+               const std::vector<run::ScoreValue>& figures) {
   std::ofstream out(file);
   out << "run";
   for (const auto& a : axes) out << "," << a.name;
@@ -187,17 +153,23 @@ void write_csv(const fs::path& file, const std::vector<Axis>& axes, const std::v
   if (!out) throw Error(ErrorCode::invalid_argument, "cannot write '" + file.string() + "'");
 }
 
-// The options of run i: the scenario, the controller, the varied values.
-ScenarioRunOptions run_options(const GradeOptions& o, const std::vector<Axis>& axes,
-                               const std::vector<std::string>& values, const fs::path& dir, std::size_t i) {
-  ScenarioRunOptions r;
-  r.file = o.scenario;
+// The options of run i: the controller, the varied values, its recording
+// and its log (which the controller program writes to as well).
+SessionOptions run_options(const GradeOptions& o, const std::vector<Axis>& axes,
+                           const std::vector<std::string>& values, const fs::path& dir, std::size_t i) {
+  SessionOptions r;
   r.controller = o.controller;
-  r.no_monitor = true;
-  r.record_csv = (dir / fmt::format("run-{}.csv", i + 1)).string();
+  r.monitor = false;
+  r.record = (dir / fmt::format("run-{}.csv", i + 1)).string();
+  r.controller_output = (dir / fmt::format("run-{}.log", i + 1)).string();
   for (std::size_t a = 0; a < axes.size(); ++a) {
     if (axes[a].name == "seed") {
-      r.seed = std::stoull(values[a]);
+      char* end = nullptr;
+      const auto seed = std::strtoull(values[a].c_str(), &end, 10);
+      if (values[a].empty() || *end != '\0' || values[a][0] == '-') {
+        throw Error(ErrorCode::invalid_argument, "--vary seed: '" + values[a] + "' is not a seed (0 or more)");
+      }
+      r.seed = seed;
     } else {
       r.sets.push_back(axes[a].name + "=" + values[a]);
     }
@@ -205,15 +177,41 @@ ScenarioRunOptions run_options(const GradeOptions& o, const std::vector<Axis>& a
   return r;
 }
 
-// One run (or check) with its printout in `log`; its exit status.
-int run_logged(const ScenarioRunOptions& r, const fs::path& log) {
-  Redirect to(log);
-  try {
-    return run_scenario_command(r);
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "cadmus: error: {}\n", e.what());
-    return 1;
+// The head of a run's log: what this run was.
+std::string log_head(const GradeOptions& o, const std::vector<Axis>& axes, const std::vector<std::string>& values,
+                     const SessionOptions& r) {
+  std::string out = "scenario: " + o.scenario + "\n";
+  if (r.seed) out += fmt::format("seed: {}\n", *r.seed);
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    if (axes[a].name != "seed") out += axes[a].name + ": " + values[a] + "\n";
   }
+  return out;
+}
+
+// One run; its outcome, with the run's summary appended to its log.
+Outcome run_logged(const GradeOptions& o, SessionOptions r, const std::string& head) {
+  const std::string log = r.controller_output;
+  std::ofstream(log, std::ios::trunc) << head;
+  Outcome out;
+  std::string text;
+  try {
+    auto session = Session::open(o.scenario, std::move(r));
+    if (session.report().seed && head.find("seed:") == std::string::npos) {
+      text += fmt::format("seed: {}\n", session.report().seed);
+    }
+    session.run();
+    const auto& report = session.finish();
+    text += run_summary(report);
+    out.status = std::string(run::to_string(report.status));
+    out.reason = report.reason;
+    out.score = report.score;
+  } catch (const Error& e) {
+    out.status = "error";
+    out.reason = e.what();
+    text += std::string("cadmus: error: ") + e.what() + "\n";
+  }
+  std::ofstream(log, std::ios::app) << text;
+  return out;
 }
 
 }  // namespace
@@ -224,38 +222,25 @@ int grade_command(const GradeOptions& o) {
   const fs::path dir = o.out_dir.empty() ? fs::path("grade-" + fs::path(o.scenario).stem().string()) : fs::path(o.out_dir);
   fs::create_directories(dir);
   const auto runs = combinations(axes);
-  std::vector<Row> rows;
-  std::vector<ScenarioOutcome::Figure> figures;
-  int worst = 0;
   // Every combination is checked first (names, values, the scenario), so that a
   // mistyped --vary fails at once instead of once per run.
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    auto check = run_options(o, axes, runs[i], dir, i);
-    check.check_only = true;
-    const fs::path log = dir / "check.log";
-    if (run_logged(check, log) != 0) {
-      fmt::print(stderr, "cadmus: error: {} (log {})\n", first_error(log), log.string());
-      return 1;
-    }
+    (void)Session::open(o.scenario, run_options(o, axes, runs[i], dir, i));
   }
+  std::vector<Row> rows;
+  std::vector<run::ScoreValue> figures;
+  bool all_ran = true;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    auto r = run_options(o, axes, runs[i], dir, i);
+    const auto r = run_options(o, axes, runs[i], dir, i);
     std::string label;
     for (std::size_t a = 0; a < axes.size(); ++a) label += (label.empty() ? "" : " ") + axes[a].name + "=" + runs[i][a];
-    Row row{runs[i], {}};
-    r.outcome = &row.outcome;
-    const fs::path log = dir / fmt::format("run-{}.log", i + 1);
     fmt::print("run {}/{}{}{}: ", i + 1, runs.size(), label.empty() ? "" : " ", label);
     std::fflush(stdout);
-    const int rc = run_logged(r, log);
-    if (row.outcome.status.empty()) {  // it did not run: say why, from its log
-      row.outcome.status = "error";
-      row.outcome.reason = first_error(log);
-    }
+    Row row{runs[i], run_logged(o, r, log_head(o, axes, runs[i], r))};
     fmt::print("{}{} (log {})\n", row.outcome.status, row.outcome.reason.empty() ? "" : ": " + row.outcome.reason,
-               log.string());
+               r.controller_output);
     if (figures.empty()) figures = row.outcome.score;
-    worst = std::max(worst, rc);
+    all_ran = all_ran && (row.outcome.status == "finished" || row.outcome.status == "stopped");
     rows.push_back(std::move(row));
   }
   const std::string card = scorecard(o, axes, rows, figures);
@@ -263,7 +248,7 @@ int grade_command(const GradeOptions& o) {
   write_csv(dir / "scorecard.csv", axes, rows, figures);
   fmt::print("\n{}\nscorecard: {} and {}\n", card, (dir / "scorecard.md").string(),
              (dir / "scorecard.csv").string());
-  return worst == 0 ? 0 : 1;
+  return all_ran ? 0 : 1;
 }
 
 }  // namespace cadmus::app

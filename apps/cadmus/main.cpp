@@ -10,7 +10,8 @@
 #include "generate_cutting_forces.hpp"
 #include "grade_command.hpp"
 #include "plant_commands.hpp"
-#include "scenario/parse_scenario.hpp"
+#include "cadmus/session.hpp"
+#include "run_summary.hpp"
 #include "scenario_command.hpp"
 
 int main(int argc, char** argv) {
@@ -94,7 +95,7 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
-      if (cadmus::scenario::looks_like_scenario(run.file)) {
+      if (cadmus::is_scenario_file(run.file)) {
         cadmus::app::ScenarioRunOptions o;
         o.file = run.file;
         o.duration_s = run.duration_s;
@@ -116,6 +117,14 @@ int main(int argc, char** argv) {
       }
       return cadmus::app::run_offline_command(run);
     }
+  } catch (const cadmus::Error& e) {
+    // Problems in a file come as file:line:column lines, as a compiler's do.
+    if (e.diagnostics().empty()) {
+      fmt::print(stderr, "cadmus: error: {}\n", e.what());
+    } else {
+      for (const auto& d : e.diagnostics()) fmt::print(stderr, "{}\n", d.text());
+    }
+    return cadmus::app::exit_status(e.code());
   } catch (const std::exception& e) {
     fmt::print(stderr, "cadmus: error: {}\n", e.what());
     return 1;

@@ -11,171 +11,50 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/plant/plant.hpp"
-#include "plantdef/build_plant.hpp"
-#include "plantdef/parse_plant.hpp"
+#include "cadmus/plantdef/plant_file.hpp"
+#include "cadmus/session.hpp"
+#include "progress_line.hpp"
+#include "run_summary.hpp"
 
 namespace cadmus::app {
-namespace {
-
-using plant::Kind;
-
-// Checks the file; prints its problems and returns nullopt if there are any.
-std::optional<plantdef::PlantSpec> checked_spec(const std::string& file) {
-  plantdef::Diagnostics diagnostics(file);
-  plantdef::PlantSpec spec;
-  if (!plantdef::check_plant(file, diagnostics, spec)) {
-    fmt::print(stderr, "{}", diagnostics.format());
-    const auto n = diagnostics.list().size();
-    fmt::print(stderr, "{}: {} problem{}\n", file, n, n == 1 ? "" : "s");
-    return std::nullopt;
-  }
-  return spec;
-}
-
-std::optional<plantdef::BuildResult> build(const std::string& file, bool say) {
-  const auto spec = checked_spec(file);
-  if (!spec) return std::nullopt;
-  const auto result = plantdef::build_plant(*spec, plantdef::default_build_options());
-  if (say) {
-    fmt::print("{} plant '{}': {}\n", result.cached ? "cached" : "built", spec->name,
-               result.shared_object.string());
-  }
-  return result;
-}
-
-// Every recorded column: all variables but constants, arrays element by element.
-struct Column {
-  std::string header;
-  plant::Handle handle;
-};
-
-std::vector<Column> columns(const plant::Plant& p) {
-  std::vector<Column> out;
-  for (const auto& e : plant::recordable_elements(p)) out.push_back({e.name, p.handle(e.variable, e.element)});
-  return out;
-}
-
-class CsvRecorder {
- public:
-  CsvRecorder(const std::string& path, std::vector<Column> columns)
-      : file_(std::fopen(path.c_str(), "w")), columns_(std::move(columns)) {
-    if (!file_) {
-      throw Error(ErrorCode::invalid_argument, "cannot write recording '" + path + "'");
-    }
-    std::setvbuf(file_.get(), nullptr, _IOFBF, 1 << 20);
-    std::fputs("time_s", file_.get());
-    for (const auto& c : columns_) fmt::print(file_.get(), ",{}", c.header);
-    std::fputc('\n', file_.get());
-  }
-
-  void record(double t) {
-    fmt::print(file_.get(), "{}", t);
-    for (const auto& c : columns_) fmt::print(file_.get(), ",{}", c.handle.get());
-    std::fputc('\n', file_.get());
-  }
-
- private:
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> file_;
-  std::vector<Column> columns_;
-};
-
-void show_progress(double t, double duration, bool final) {
-  fmt::print(stderr, "\r  t = {:.3f} / {:.3f} s ({:3.0f} %){}", t, duration,
-             100.0 * t / duration, final ? "\n" : "");
-  std::fflush(stderr);
-}
-
-}  // namespace
-
-ParsedSet parse_set(const plant::Plant& p, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) {
-    throw Error(ErrorCode::invalid_argument,
-                "--set '" + assignment + "': expected name=value or name[index]=value");
-  }
-  ParsedSet out;
-  out.name = assignment.substr(0, eq);
-  if (const auto bracket = out.name.find('['); bracket != std::string::npos && out.name.back() == ']') {
-    out.element = std::stoul(out.name.substr(bracket + 1, out.name.size() - bracket - 2));
-    out.name = out.name.substr(0, bracket);
-  }
-  const std::string text = assignment.substr(eq + 1);
-  char* end = nullptr;
-  out.value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(out.value)) {
-    throw Error(ErrorCode::invalid_argument, "--set " + out.name + ": '" + text + "' is not a finite number");
-  }
-  const auto& info = p.variables()[p.index_of(out.name)];
-  if (info.kind == Kind::constant || info.kind == Kind::output) {
-    throw Error(ErrorCode::invalid_argument,
-                "--set " + out.name + ": a " + std::string(plant::to_string(info.kind)) +
-                    " cannot be set" +
-                    (info.kind == Kind::constant ? "; declare it as a parameter" : ""));
-  }
-  out.kind = info.kind;
-  (void)p.handle(out.name, out.element);  // checks the element
-  return out;
-}
-
-void apply_set(plant::Plant& p, const std::string& assignment) {
-  const auto s = parse_set(p, assignment);
-  p.handle(s.name, s.element).set(s.value);
-}
 
 int check_command(const std::string& file) {
-  if (!checked_spec(file)) return 1;
+  const auto problems = plant::check_file(file);
+  for (const auto& p : problems) fmt::print(stderr, "{}\n", p.text());
+  if (!problems.empty()) {
+    fmt::print(stderr, "{}: {} problem{}\n", file, problems.size(), problems.size() == 1 ? "" : "s");
+    return 1;
+  }
   fmt::print("{}: ok\n", file);
   return 0;
 }
 
-int build_command(const std::string& file) { return build(file, true) ? 0 : 1; }
+int build_command(const std::string& file) {
+  const auto built = plant::build_file(file);
+  fmt::print("{} plant '{}': {}\n", built.cached ? "cached" : "built", built.name, built.shared_object.string());
+  return 0;
+}
 
 int run_offline_command(const OfflineRunOptions& options) {
   if (!(options.duration_s > 0.0) || !std::isfinite(options.duration_s)) {
     throw Error(ErrorCode::invalid_argument, "--duration must be a positive number of seconds");
   }
-  const auto built = build(options.file, false);
-  if (!built) return 1;
-  auto p = plant::Plant::load(built->shared_object);
-  // Parameters first and a reset, so models built from parameters see them;
-  // then states, inputs and the rest, which a reset would undo.
-  for (const auto& s : options.sets) apply_set(p, s);
-  p.reset();
-  for (const auto& s : options.sets) apply_set(p, s);
-  p.refresh_outputs();  // the first row agrees with what was set
-
-  const double h = p.sample_time_s();
-  const auto steps = static_cast<std::int64_t>(std::llround(options.duration_s / h));
-  std::optional<CsvRecorder> csv;
-  if (!options.record_csv.empty()) {
-    csv.emplace(options.record_csv, columns(p));
-    csv->record(0.0);
-  }
+  SessionOptions o;
+  o.plant_offline = true;
+  o.duration_s = options.duration_s;
+  o.sets = options.sets;
+  if (!options.record_csv.empty()) o.record = options.record_csv;
+  auto session = Session::open(options.file, std::move(o));
   const bool progress = !options.quiet && isatty(STDERR_FILENO);
-  const auto start = std::chrono::steady_clock::now();
-  auto last_shown = start;
-  for (std::int64_t k = 0; k < steps; ++k) {
-    p.step_checked();
-    if (csv) csv->record(p.time_s());
-    if (progress && (k & 1023) == 0) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_shown > std::chrono::milliseconds(200)) {
-        show_progress(p.time_s(), options.duration_s, false);
-        last_shown = now;
-      }
-    }
+  {
+    ProgressLine line(session, progress);
+    session.run();
   }
-  const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-  if (progress) show_progress(p.time_s(), options.duration_s, true);
-  fmt::print("plant '{}': {} steps of {} s ({} s simulated) in {:.3f} s wall: {:.0f} steps/s, "
-             "{:.1f} x real time\n",
-             p.name(), steps, h, p.time_s(), wall.count(),
-             static_cast<double>(steps) / wall.count(), p.time_s() / wall.count());
-  if (csv) fmt::print("recorded to {}\n", options.record_csv);
-  return 0;
+  const auto& r = session.finish();
+  fmt::print("{}", run_summary(r));
+  fmt::print("plant '{}': {:.0f} steps/s, {:.1f} x real time\n", session.plant().name(),
+             r.wall_s > 0 ? static_cast<double>(r.steps) / r.wall_s : 0.0, r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0);
+  return exit_status(r.status);
 }
 
 }  // namespace cadmus::app

@@ -9,18 +9,6 @@
 
 namespace cadmus::app {
 
-struct ParsedSet {
-  std::string name;
-  std::size_t element = 0;
-  double value = 0.0;
-  plant::Kind kind = plant::Kind::input;
-};
-// `name=value` or `name[i]=value`, checked against the plant: throws
-// cadmus::Error for a bad form, an unknown name, a constant or an output.
-ParsedSet parse_set(const plant::Plant& plant, const std::string& assignment);
-// Applies a --set to an input, disturbance, parameter, state or variable.
-void apply_set(plant::Plant& plant, const std::string& assignment);
-
 // Prints every problem as file:line:column: message; returns 0 when none.
 int check_command(const std::string& file);
 

@@ -41,8 +41,12 @@ constexpr int max_reads_past_deadline = 4;
 // How often a hung-up line is looked at again.
 constexpr std::chrono::milliseconds hangup_recheck(10);
 
+// A setting that can never work, and a device that cannot be opened as asked.
 [[noreturn]] void fail(const SerialSettings& s, const std::string& why) {
   throw Error(ErrorCode::invalid_argument, "serial device '" + s.device + "': " + why);
+}
+[[noreturn]] void fail_open(const SerialSettings& s, const std::string& why) {
+  throw Error(ErrorCode::link_open, "serial device '" + s.device + "': " + why);
 }
 
 speed_t baud_code(const SerialSettings& s) {
@@ -81,19 +85,19 @@ int open_device(const SerialSettings& s) {
   const int fd = ::open(s.device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
   if (fd >= 0) return fd;
   const int e = errno;
-  if (e == ENOENT) fail(s, "no such device");
-  if (e == EBUSY) fail(s, "busy: another program has it open exclusively");
-  if (e == EACCES) fail(s, "permission denied (is the user in the dialout group?)");
-  fail(s, std::string("cannot open: ") + std::strerror(e));
+  if (e == ENOENT) fail_open(s, "no such device");
+  if (e == EBUSY) fail_open(s, "busy: another program has it open exclusively");
+  if (e == EACCES) fail_open(s, "permission denied (is the user in the dialout group?)");
+  fail_open(s, std::string("cannot open: ") + std::strerror(e));
 }
 
 // flock catches a second opener even when it is root, whom TIOCEXCL does not stop.
 void claim_exclusively(const SerialSettings& s, int fd) {
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
-    if (errno == EWOULDBLOCK) fail(s, "busy: another program has it open");
-    fail(s, std::string("cannot lock: ") + std::strerror(errno));
+    if (errno == EWOULDBLOCK) fail_open(s, "busy: another program has it open");
+    fail_open(s, std::string("cannot lock: ") + std::strerror(errno));
   }
-  if (::ioctl(fd, TIOCEXCL) != 0) fail(s, std::string("cannot claim: ") + std::strerror(errno));
+  if (::ioctl(fd, TIOCEXCL) != 0) fail_open(s, std::string("cannot claim: ") + std::strerror(errno));
 }
 
 termios raw_settings(const SerialSettings& s, termios t) {
@@ -119,15 +123,15 @@ termios raw_settings(const SerialSettings& s, termios t) {
 
 void configure(const SerialSettings& s, int fd, termios& saved) {
   if (::tcgetattr(fd, &saved) != 0)
-    fail(s, std::string("cannot read the line settings: ") + std::strerror(errno));
+    fail_open(s, std::string("cannot read the line settings: ") + std::strerror(errno));
   const termios wanted = raw_settings(s, saved);
   if (::tcsetattr(fd, TCSANOW, &wanted) != 0)
-    fail(s, std::string("cannot apply the line settings: ") + std::strerror(errno));
+    fail_open(s, std::string("cannot apply the line settings: ") + std::strerror(errno));
   termios got{};
   // tcsetattr succeeds when any part of the request was applied; a driver that cannot do
   // the rate leaves another one in place.
   if (::tcgetattr(fd, &got) != 0 || ::cfgetospeed(&got) != ::cfgetospeed(&wanted))
-    fail(s, "the device does not accept " + std::to_string(s.baud) + " baud");
+    fail_open(s, "the device does not accept " + std::to_string(s.baud) + " baud");
   ::tcflush(fd, TCIOFLUSH);  // bytes from before the run belong to no request of this run
 }
 
@@ -155,7 +159,7 @@ SerialLink::SerialLink(const SerialSettings& settings, RegisterMap& registers, b
       server_(registers, lockstep) {
   check_all(settings, registers, lockstep);
   owned_ = UniqueFd(open_device(settings));
-  if (::isatty(owned_.get()) == 0) fail(settings, "not a serial device (a terminal was expected)");
+  if (::isatty(owned_.get()) == 0) fail_open(settings, "not a serial device (a terminal was expected)");
   claim_exclusively(settings, owned_.get());
   configure(settings, owned_.get(), saved_);
   request_low_latency(owned_.get());

@@ -19,7 +19,9 @@ namespace {
 // Under a continuous stream a poll still ends at its deadline, after this many more datagrams.
 constexpr int max_datagrams_past_deadline = 16;
 
+// A setting that can never work, and a socket the system will not give.
 [[noreturn]] void fail(const std::string& why) { throw Error(ErrorCode::invalid_argument, why); }
+[[noreturn]] void fail_bind(const std::string& why) { throw Error(ErrorCode::bind, why); }
 
 std::string endpoint(const UdpSettings& s) { return s.bind_address + ":" + std::to_string(s.port); }
 
@@ -38,11 +40,11 @@ void bind_or_explain(int fd, const sockaddr_in& a, const UdpSettings& s) {
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&a), sizeof a) == 0) return;
   const int e = errno;
   if (e == EADDRINUSE)
-    fail("UDP port " + std::to_string(s.port) + " on " + s.bind_address + " is already in use");
+    fail_bind("UDP port " + std::to_string(s.port) + " on " + s.bind_address + " is already in use");
   if (e == EADDRNOTAVAIL)
-    fail("UDP bind address '" + s.bind_address + "' is not an address of this machine");
-  if (e == EACCES) fail("UDP port " + std::to_string(s.port) + " needs privileges to bind");
-  fail("cannot bind UDP " + endpoint(s) + ": " + std::strerror(e));
+    fail_bind("UDP bind address '" + s.bind_address + "' is not an address of this machine");
+  if (e == EACCES) fail_bind("UDP port " + std::to_string(s.port) + " needs privileges to bind");
+  fail_bind("cannot bind UDP " + endpoint(s) + ": " + std::strerror(e));
 }
 
 bool same_peer(const sockaddr_in& a, const sockaddr_in& b) noexcept {
@@ -56,12 +58,12 @@ UdpLink::UdpLink(const UdpSettings& settings, RegisterMap& registers, bool locks
   const sockaddr_in wanted = address_of(settings);
   require_lockstep_trigger(registers, lockstep, "UDP " + endpoint(settings));
   UniqueFd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
-  if (!fd.valid()) fail("cannot create a UDP socket: " + std::string(std::strerror(errno)));
+  if (!fd.valid()) fail_bind("cannot create a UDP socket: " + std::string(std::strerror(errno)));
   bind_or_explain(fd.get(), wanted, settings);
   sockaddr_in bound{};
   socklen_t length = sizeof bound;
   if (::getsockname(fd.get(), reinterpret_cast<sockaddr*>(&bound), &length) != 0)
-    fail("cannot read the bound UDP port: " + std::string(std::strerror(errno)));
+    fail_bind("cannot read the bound UDP port: " + std::string(std::strerror(errno)));
   port_ = ntohs(bound.sin_port);
   description_ = "udp " + settings.bind_address + ":" + std::to_string(port_);
   fd_ = std::move(fd);

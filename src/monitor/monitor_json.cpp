@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command_json.hpp"
-#include "run/executive.hpp"
+#include "cadmus/run/run_status.hpp"
 
 namespace cadmus::monitor {
 namespace {
@@ -21,10 +21,7 @@ json histogram_json(const run::LiveHistogram& h) {
   return json{{"counts", std::move(counts)}, {"bin", "[2^b, 2^(b+1)) ns"}};
 }
 
-std::string run_status_name(int status) {
-  if (status < 0) return "running";
-  return std::string(run::to_string(static_cast<run::RunStatus>(status)));
-}
+std::string run_status_name(run::RunStatus status) { return std::string(run::to_string(status)); }
 
 json values(std::span<const double> v) {
   json out = json::array();
@@ -89,7 +86,7 @@ std::string status_json(const run::LiveStatus& s, const MonitorCounters& counter
   const auto steps = s.steps.load(std::memory_order_relaxed);
   const double sim = s.simulated_s.load(std::memory_order_relaxed);
   const double wall = s.wall_s.load(std::memory_order_relaxed);
-  const int status = s.status.load(std::memory_order_relaxed);
+  const auto status = s.status.load(std::memory_order_relaxed);
   return json{{"steps", steps},
               {"simulated_s", sim},
               {"wall_s", wall},
@@ -100,7 +97,7 @@ std::string status_json(const run::LiveStatus& s, const MonitorCounters& counter
               {"lost_records", s.lost_records.load(std::memory_order_relaxed)},
               {"paused", s.paused.load(std::memory_order_relaxed)},
               {"running", s.running.load(std::memory_order_relaxed)},
-              {"ended", status >= 0},
+              {"ended", status != run::RunStatus::running},
               {"status", run_status_name(status)},
               {"compute", histogram_json(s.compute)},
               {"latency", histogram_json(s.latency)},

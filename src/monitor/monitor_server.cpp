@@ -435,8 +435,7 @@ HttpResponse MonitorServer::Impl::command(const HttpRequest& request) {
   if (origin && (!host || *origin != "http://" + *host)) {
     return error_response(403, "a command from another origin ('" + *origin + "') is refused");
   }
-  const int ended = status.status.load(std::memory_order_relaxed);
-  if (ended >= 0) return error_response(409, "the run has ended; it takes no more commands");
+  if (status.status.load(std::memory_order_relaxed) != run::RunStatus::running) return error_response(409, "the run has ended; it takes no more commands");
   auto parsed = parse_command(request.body, variables, options.sensors);
   if (!parsed.command) return error_response(parsed.status, parsed.reason);
   if (!commands.push(*parsed.command)) {

@@ -52,7 +52,7 @@ std::string read_file(const fs::path& p) {
 // The compiler as a path: searched on PATH when it has no slash.
 fs::path find_compiler(const std::string& compiler) {
   if (auto found = common::find_program(compiler)) return *found;
-  throw Error(ErrorCode::invalid_argument,
+  throw Error(ErrorCode::compile,
               "C++ compiler '" + compiler +
                   "' not found: install g++ (apt-get install g++) or set CXX to a C++20 compiler");
 }
@@ -101,7 +101,7 @@ int run_compiler(const fs::path& compiler, const std::vector<std::string>& args,
   const int rc = posix_spawn(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
-    throw Error(ErrorCode::invalid_argument, "cannot start C++ compiler '" + program + "'");
+    throw Error(ErrorCode::compile, "cannot start C++ compiler '" + program + "'");
   }
   int status = 0;
   waitpid(pid, &status, 0);
@@ -157,7 +157,7 @@ BuildResult build_plant(const PlantSpec& spec, const BuildOptions& options) {
   if (status != 0) {
     const std::string log = read_file(work / "build.log");
     fs::remove_all(work);
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::compile,
                 "compiling plant '" + spec.name + "' failed (" + compiler.string() +
                     " exited with " + std::to_string(status) + "):\n" + log);
   }

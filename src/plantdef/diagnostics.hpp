@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cadmus/error.hpp"
+
 namespace cadmus::plantdef {
 
 struct Location {
@@ -28,6 +30,8 @@ class Diagnostics {
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   // One "file:line:column: message" line per problem, in file order.
   [[nodiscard]] std::string format() const;
+  // The same, in file order, as the data a cadmus::Error carries.
+  [[nodiscard]] std::vector<cadmus::Diagnostic> data() const;
 
  private:
   std::string file_;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "names.hpp"
 #include "value_types.hpp"
@@ -36,6 +37,19 @@ std::optional<YamlDocument> load_yaml(const std::filesystem::path& file, const s
     return std::nullopt;
   }
   document.lines = read_lines(file);
+  return document;
+}
+
+std::optional<YamlDocument> load_yaml_text(const std::string& text, Diagnostics& diagnostics) {
+  YamlDocument document;
+  try {
+    document.root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    diagnostics.error({e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
+    return std::nullopt;
+  }
+  std::stringstream lines(text);
+  for (std::string line; std::getline(lines, line);) document.lines.push_back(line);
   return document;
 }
 

@@ -25,6 +25,9 @@ struct YamlDocument {
 std::optional<YamlDocument> load_yaml(const std::filesystem::path& file, const std::string& what,
                                       Diagnostics& diagnostics);
 
+// The same for text in memory (the diagnostics' file names where it stands for).
+std::optional<YamlDocument> load_yaml_text(const std::string& text, Diagnostics& diagnostics);
+
 class YamlReader {
  public:
   YamlReader(std::vector<std::string> lines, Diagnostics& d) : lines_(std::move(lines)), d_(d) {}

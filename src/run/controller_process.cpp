@@ -1,5 +1,6 @@
 #include "controller_process.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -55,8 +56,8 @@ std::string describe(int status) {
 }  // namespace
 
 ControllerProcess::ControllerProcess(std::vector<std::string> command, const std::string& device,
-                                     int port, const std::string& folder) {
-  if (command.empty()) throw Error(ErrorCode::invalid_argument, "controller command is empty");
+                                     int port, const std::string& folder, const std::string& output) {
+  if (command.empty()) throw Error(ErrorCode::controller_exit, "controller command is empty");
   for (auto& arg : command) {
     arg = substitute(substitute(arg, "{device}", device), "{port}", std::to_string(port));
   }
@@ -71,11 +72,17 @@ ControllerProcess::ControllerProcess(std::vector<std::string> command, const std
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (!folder.empty()) posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());
+  // The child opens its log after the chdir: the path must not depend on it.
+  const std::string log = output.empty() ? std::string() : std::filesystem::absolute(output).string();
+  if (!log.empty()) {
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
   const int rc = posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     pid_ = -1;
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::controller_exit,
                 "cannot start controller '" + program_ + "': " + std::strerror(rc));
   }
 }

@@ -13,9 +13,11 @@ class ControllerProcess {
  public:
   // Starts `command` (argv[0] searched on PATH) with {device} and {port}
   // replaced, in `folder` (the scenario's, so its relative paths work from
-  // anywhere). Throws cadmus::Error naming the program if it cannot start.
+  // anywhere), its standard output and error appended to `output` when given
+  // (a graded run's log). Throws cadmus::Error (controller_exit) naming the
+  // program if it cannot start.
   ControllerProcess(std::vector<std::string> command, const std::string& device, int port,
-                    const std::string& folder);
+                    const std::string& folder, const std::string& output = {});
   ~ControllerProcess();
   ControllerProcess(const ControllerProcess&) = delete;
   ControllerProcess& operator=(const ControllerProcess&) = delete;

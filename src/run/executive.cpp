@@ -33,13 +33,11 @@ void sleep_until_ns(std::int64_t deadline) noexcept {
 
 }  // namespace
 
-std::string_view to_string(RunStatus status) noexcept {
-  switch (status) {
-    case RunStatus::finished: return "finished";
-    case RunStatus::stopped: return "stopped";
-    case RunStatus::stalled: return "stalled";
-    case RunStatus::failed: return "failed";
-    case RunStatus::interrupted: return "interrupted";
+std::string_view to_string(EventSource source) noexcept {
+  switch (source) {
+    case EventSource::scenario: return "scenario";
+    case EventSource::monitor: return "monitor";
+    case EventSource::api: return "api";
   }
   return "?";
 }
@@ -50,6 +48,16 @@ Executive::Executive(plant::Plant& plant, ResolvedScenario& scenario, link::Link
     : plant_(plant), scenario_(scenario), link_(link), registers_(registers),
       sinks_(std::move(sinks)), options_(options), paused_(options.start_paused) {
   record_.assign(scenario_.record.size() + 1, 0.0);
+  result_.events.reserve(scenario_.events.size() + options_.command_events);
+}
+
+// Kept in the capacity reserved at construction: the loop never allocates.
+void Executive::log_event(EventSource source, const EventRecord& e) noexcept {
+  if (result_.events.size() < result_.events.capacity()) {
+    result_.events.push_back({source, e});
+  } else {
+    ++result_.events_not_listed;
+  }
 }
 
 void Executive::apply_commands() noexcept {
@@ -83,7 +91,7 @@ void Executive::apply(const ResolvedAction& a) noexcept {
   }
 }
 
-void Executive::apply_due_events(RunResult& result) {
+void Executive::apply_due_events() {
   const std::int64_t k = plant_.step_index();
   for (std::size_t i = 0; i < scenario_.events.size(); ++i) {
     auto& e = scenario_.events[i];
@@ -92,12 +100,12 @@ void Executive::apply_due_events(RunResult& result) {
     if (!due) continue;
     for (const auto& a : e.actions) apply(a);
     e.fired = true;
-    result.events.push_back({k, plant_.time_s(), i});  // capacity reserved: no allocation
     EventRecord r;
     r.step = k;
     r.time_s = plant_.time_s();
     r.kind = EventKind::scenario_event;
     r.index = static_cast<std::uint32_t>(i);
+    log_event(EventSource::scenario, r);
     push_event(r);
   }
 }
@@ -150,7 +158,7 @@ void Executive::push_event(const EventRecord& e) noexcept {
 // A command from the monitor, between steps. Indices were checked by the
 // monitor against the same plant; they are checked again here, so that a
 // bad one is refused and counted instead of writing out of bounds.
-void Executive::apply_command(const Command& c, RunResult& result) {
+void Executive::apply_command(const Command& c, EventSource source, RunResult& result) {
   EventRecord e;
   e.step = plant_.step_index();
   e.time_s = plant_.time_s();
@@ -204,12 +212,15 @@ void Executive::apply_command(const Command& c, RunResult& result) {
     }
   }
   ++result.commands_applied;
+  log_event(source, e);
   push_event(e);
 }
 
+void Executive::apply(const Command& c, EventSource source) { apply_command(c, source, result_); }
+
 void Executive::drain_commands(RunResult& result) {
   if (!options_.commands) return;
-  for (Command c; options_.commands->pop(c);) apply_command(c, result);
+  for (Command c; options_.commands->pop(c);) apply_command(c, EventSource::monitor, result);
 }
 
 bool Executive::may_step() noexcept {
@@ -253,11 +264,15 @@ bool Executive::stop_condition(RunResult& result) {
   return false;
 }
 
-bool Executive::done(RunResult& result) {
-  drain_commands(result);
+bool Executive::ended_by_request(RunResult& result) {
   if (stop_requested_) {
     result.status = RunStatus::stopped;
     result.reason = "stopped from the monitor";
+    return true;
+  }
+  if (options_.stop && options_.stop->load()) {
+    result.status = RunStatus::stopped;
+    result.reason = "stopped through the API";
     return true;
   }
   if (options_.interrupt && options_.interrupt->load()) {
@@ -265,11 +280,21 @@ bool Executive::done(RunResult& result) {
     result.reason = "interrupted by a signal";
     return true;
   }
-  if (scenario_.duration_steps > 0 && plant_.step_index() >= scenario_.duration_steps) {
-    result.status = RunStatus::finished;
-    return true;
-  }
   return false;
+}
+
+// Before each step: end the run, hand back to the caller, or step.
+Executive::Next Executive::next(const Hold& hold) {
+  drain_commands(result_);
+  if (ended_by_request(result_)) return Next::end;
+  if (scenario_.duration_steps > 0 && plant_.step_index() >= scenario_.duration_steps) {
+    result_.status = RunStatus::finished;
+    return Next::end;
+  }
+  if (hold.at_step >= 0 && plant_.step_index() >= hold.at_step) return Next::hold;
+  if (hold.request && hold.request->load()) return Next::hold;
+  if (hold.when && plant_.step_index() > 0 && hold.when->holds()) return Next::hold;
+  return Next::step;
 }
 
 bool Executive::step_once(RunResult& result) {
@@ -277,7 +302,7 @@ bool Executive::step_once(RunResult& result) {
   apply_commands();
   const std::int64_t k = plant_.step_index();
   for (auto& d : scenario_.disturbances) d.target.set(d.scale * d.source->sample(k));
-  apply_due_events(result);
+  apply_due_events();
   try {
     plant_.step_checked();
   } catch (const Error& e) {
@@ -297,21 +322,23 @@ bool Executive::step_once(RunResult& result) {
   return !stop_condition(result);
 }
 
-void Executive::run_offline(RunResult& result) {
-  while (!done(result)) {
+bool Executive::run_offline(RunResult& result, const Hold& hold) {
+  for (;;) {
+    if (const auto n = next(hold); n != Next::step) return n == Next::end;
     if (link_) link_->poll(std::chrono::nanoseconds(0));
     if (!may_step()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));  // paused: wait for commands
       continue;
     }
-    if (!step_once(result)) return;
+    if (!step_once(result)) return true;
   }
 }
 
-void Executive::run_lockstep(RunResult& result) {
+bool Executive::run_lockstep(RunResult& result, const Hold& hold) {
   const auto stall = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(options_.clock.stall_timeout_s));
-  while (!done(result)) {
+  for (;;) {
+    if (const auto n = next(hold); n != Next::step) return n == Next::end;
     if (paused_ && !single_step_) {  // the controller waits for its reply meanwhile
       pace_anchor_ns_ = -1;  // a paced run resumes at its pace, not in a burst
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -326,18 +353,19 @@ void Executive::run_lockstep(RunResult& result) {
                                                                 : stall)
                                         : Clock::time_point::max();
     for (;;) {
-      if (options_.interrupt && options_.interrupt->load()) return (void)done(result);
+      if (ended_by_request(result)) return true;
+      if (hold.request && hold.request->load()) return false;
       const auto now = Clock::now();
       if (now >= deadline) {
         result.status = RunStatus::stalled;
         result.reason = fmt::format("no {}complete set of commands for {:g} s", first ? "first " : "", limit_s);
-        return;
+        return true;
       }
       const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));
       if (link_->poll(wait) == link::PollResult::step_requested) break;
     }
     (void)may_step();
-    if (!step_once(result)) return;
+    if (!step_once(result)) return true;
     hold_pace();
   }
 }
@@ -361,53 +389,71 @@ void Executive::hold_pace() noexcept {
 // Realtime (wall period = the sampling period) and scaled (period / factor):
 // absolute deadlines on CLOCK_MONOTONIC, so one late wake-up does not shift
 // every later one.
-void Executive::run_clocked(RunResult& result, double wall_period_s) {
-  const auto period = static_cast<std::int64_t>(std::llround(wall_period_s * 1e9));
-  std::int64_t next = monotonic_ns() + period;
-  while (!done(result)) {
-    sleep_until_ns(next);
+bool Executive::run_clocked(RunResult& result, const Hold& hold, double wall_period_s) {
+  // At least 1 ns: the scenario check refuses periods that round to nothing.
+  const auto period = std::max<std::int64_t>(1, std::llround(wall_period_s * 1e9));
+  std::int64_t deadline = monotonic_ns() + period;  // each advance() starts a period anew
+  for (;;) {
+    if (const auto n = next(hold); n != Next::step) return n == Next::end;
+    sleep_until_ns(deadline);
     const std::int64_t woke = monotonic_ns();
     if (link_) link_->poll(std::chrono::nanoseconds(0));
     if (!may_step()) {  // paused: keep the period, re-anchored, so resuming starts on time
-      next = woke + period;
+      deadline = woke + period;
       continue;
     }
-    result.latency.add(woke - next);
-    if (options_.live) options_.live->latency.add(woke - next);
-    if (!step_once(result)) return;
+    result.latency.add(woke - deadline);
+    if (options_.live) options_.live->latency.add(woke - deadline);
+    if (!step_once(result)) return true;
     const std::int64_t end = monotonic_ns();
-    next += period;
-    if (end > next) {
+    deadline += period;
+    if (end > deadline) {
       ++result.overruns;
       if (options_.clock.overrun == scenario::OverrunPolicy::skip) {
-        while (next <= end) {  // drop the periods already gone; simulated time goes on per step
-          next += period;
-          ++result.missed_periods;
-        }
+        // Drop the periods already gone (simulated time goes on per step), in
+        // one division: a loop of tiny periods would not end in reasonable time.
+        const std::int64_t gone = (end - deadline) / period + 1;
+        deadline += gone * period;
+        result.missed_periods += static_cast<std::uint64_t>(gone);
       }
     }
   }
 }
 
-RunResult Executive::run() {
-  RunResult result;
-  result.events.reserve(scenario_.events.size());
+void Executive::begin() {
+  if (begun_) return;
+  begun_ = true;
   run_start_ns_ = monotonic_ns();
+  started_ = Clock::now();
   if (options_.live) options_.live->running.store(true);
   publish_sensors();  // the controller's first reads see the initial state
   push_record(true);
-  const auto start = Clock::now();
+}
+
+bool Executive::advance(const Hold& hold) {
+  begin();
+  if (ended()) return true;
   const double h = plant_.sample_time_s();
   switch (options_.clock.mode) {
-    case scenario::ClockMode::offline: run_offline(result); break;
-    case scenario::ClockMode::lockstep: run_lockstep(result); break;
-    case scenario::ClockMode::realtime: run_clocked(result, h); break;
-    case scenario::ClockMode::scaled: run_clocked(result, h / options_.clock.factor); break;
+    case scenario::ClockMode::offline: return run_offline(result_, hold);
+    case scenario::ClockMode::lockstep: return run_lockstep(result_, hold);
+    case scenario::ClockMode::realtime: return run_clocked(result_, hold, h);
+    case scenario::ClockMode::scaled: return run_clocked(result_, hold, h / options_.clock.factor);
   }
-  result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return true;
+}
+
+RunResult Executive::finish() {
+  begin();
+  if (!ended()) {
+    result_.status = RunStatus::stopped;
+    result_.reason = "ended by its caller before its end";
+  }
+  auto& result = result_;
+  result.wall_s = std::chrono::duration<double>(Clock::now() - started_).count();
   result.steps = plant_.step_index();
   result.simulated_s = plant_.time_s();
-  if (link_) link_->finish(static_cast<int>(result.status == RunStatus::stalled ? 2 : 1));
+  if (link_) link_->finish(result.status == RunStatus::stalled ? link::status_stalled : link::status_finished);
   for (auto* sink : sinks_) {
     sink->close();
     result.lost_records += sink->lost();
@@ -415,10 +461,17 @@ RunResult Executive::run() {
   if (options_.live) {
     publish_live(result);
     options_.live->lost_records.store(result.lost_records);
-    options_.live->status.store(static_cast<int>(result.status));
+    options_.live->status.store(result.status);
     options_.live->running.store(false);
   }
-  return result;
+  return std::move(result_);
+}
+
+RunResult Executive::run() {
+  begin();
+  while (!advance(Hold{})) {
+  }
+  return finish();
 }
 
 }  // namespace cadmus::run

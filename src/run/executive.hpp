@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include "cadmus/run/command_queue.hpp"
 #include "cadmus/run/live_status.hpp"
 #include "cadmus/run/record_sink.hpp"
+#include "cadmus/run/run_report.hpp"
+#include "cadmus/run/run_status.hpp"
 #include "resolved_scenario.hpp"
 #include "scenario/scenario_spec.hpp"
 
@@ -25,17 +28,15 @@ class RegisterMap;
 
 namespace cadmus::run {
 
-enum class RunStatus { finished, stopped, stalled, failed, interrupted };
-std::string_view to_string(RunStatus status) noexcept;
-
+// An applied event as the loop logs it: plain data, no text (the report
+// writes the text once the run is over).
 struct EventLogEntry {
-  std::int64_t step;   // the event was applied before this step
-  double time_s;       // its start time
-  std::size_t event;   // index into ResolvedScenario::events
+  EventSource source = EventSource::scenario;
+  EventRecord record;  // step, time and what was done
 };
 
 struct RunResult {
-  RunStatus status = RunStatus::finished;
+  RunStatus status = RunStatus::running;
   std::string reason;  // the stop condition, the non-finite state, the stall
   std::int64_t steps = 0;
   double simulated_s = 0.0;
@@ -47,13 +48,23 @@ struct RunResult {
   std::uint64_t lost_records = 0;
   std::uint64_t commands_applied = 0;
   std::uint64_t commands_refused = 0;  // out-of-range variable or register in a command
-  std::vector<EventLogEntry> events;
+  std::vector<EventLogEntry> events;   // capacity reserved before the run: no allocation
+  std::uint64_t events_not_listed = 0;  // beyond that capacity (the sinks still saw them)
   std::vector<std::string> warnings;  // e.g. SCHED_FIFO refused
+};
+
+// Where advance() hands control back without ending the run.
+struct Hold {
+  std::int64_t at_step = -1;                   // >= 0: once this many steps are done
+  const ConditionCheck* when = nullptr;        // once this holds after a step
+  const std::atomic<bool>* request = nullptr;  // once this is set (from another thread)
 };
 
 struct ExecutiveOptions {
   scenario::ClockSpec clock;
   std::atomic<bool>* interrupt = nullptr;  // set by a signal handler: end cleanly
+  const std::atomic<bool>* stop = nullptr;  // set from another thread: end, status stopped
+  std::size_t command_events = 1024;        // monitor and API events listed in the result
   std::uint64_t record_every = 1;
   CommandQueue* commands = nullptr;  // from the monitor: applied between steps
   LiveStatus* live = nullptr;        // updated after every step
@@ -68,29 +79,46 @@ class Executive {
             link::RegisterMap* registers, std::vector<RecordSink*> sinks,
             ExecutiveOptions options);
 
-  // Runs to the end (duration, stop condition, stall, failure or interrupt).
+  // Runs to the end (duration, stop condition, stall, failure or interrupt):
+  // begin(), advance() without a hold, finish().
   RunResult run();
 
+  // The same in pieces, for a caller that steps the run itself (a Session).
+  // begin() publishes the first sensors and record; advance() steps until the
+  // run ends (true) or the hold is reached (false); finish() ends the link
+  // and the sinks and returns the result. Between advance() calls, from the
+  // same thread, apply() takes a command as the monitor's are taken.
+  void begin();
+  bool advance(const Hold& hold);
+  RunResult finish();
+  void apply(const Command& c, EventSource source);
+  [[nodiscard]] const RunResult& result() const noexcept { return result_; }
+  [[nodiscard]] bool ended() const noexcept { return result_.status != RunStatus::running; }
+
  private:
+  enum class Next { step, hold, end };
+  Next next(const Hold& hold);  // also applies pending commands
   bool step_once(RunResult& result);  // false: the run ends (result says why)
   void apply_commands() noexcept;
-  void apply_due_events(RunResult& result);
+  void apply_due_events();
   void apply(const ResolvedAction& a) noexcept;
   void publish_sensors() noexcept;
   void push_record(bool force) noexcept;
   void push_event(const EventRecord& e) noexcept;
   void wait_for_sinks() noexcept;  // offline only: no deadline, so no record is dropped
   void drain_commands(RunResult& result);
-  void apply_command(const Command& c, RunResult& result);
+  void apply_command(const Command& c, EventSource source, RunResult& result);
+  void log_event(EventSource source, const EventRecord& e) noexcept;
   bool may_step() noexcept;  // false while paused (uses up a single step)
   void publish_live(const RunResult& result) noexcept;
   bool stop_condition(RunResult& result);
-  bool done(RunResult& result);  // also applies pending commands
+  bool ended_by_request(RunResult& result);
 
-  void run_offline(RunResult& result);
-  void run_lockstep(RunResult& result);
+  // Each steps until the run ends (true) or the hold is reached (false).
+  bool run_offline(RunResult& result, const Hold& hold);
+  bool run_lockstep(RunResult& result, const Hold& hold);
   void hold_pace() noexcept;
-  void run_clocked(RunResult& result, double wall_period_s);
+  bool run_clocked(RunResult& result, const Hold& hold, double wall_period_s);
 
   plant::Plant& plant_;
   ResolvedScenario& scenario_;
@@ -98,6 +126,9 @@ class Executive {
   link::RegisterMap* registers_;
   std::vector<RecordSink*> sinks_;
   ExecutiveOptions options_;
+  RunResult result_;
+  std::chrono::steady_clock::time_point started_;
+  bool begun_ = false;
   std::vector<double> record_;
   bool event_this_step_ = false;
   bool paused_ = false;

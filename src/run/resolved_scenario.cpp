@@ -39,6 +39,7 @@ class Resolver {
       : spec_(spec), plant_(plant), d_(d) {}
 
   std::optional<ResolvedScenario> run();
+  std::optional<ConditionCheck> resolve(const scenario::Condition& c) { return condition(c); }
 
  private:
   std::optional<plant::Handle> lookup(const VariableRef& v, std::vector<Kind> kinds,
@@ -349,6 +350,12 @@ RecordLayout record_layout(const scenario::ScenarioSpec& spec, const plant::Plan
   }
   for (const auto& e : resolved.events) layout.scenario_events.push_back(e.text);
   return layout;
+}
+
+std::optional<ConditionCheck> resolve_condition(const scenario::Condition& condition, plant::Plant& plant,
+                                                plantdef::Diagnostics& diagnostics) {
+  static const scenario::ScenarioSpec none;
+  return Resolver(none, plant, diagnostics).resolve(condition);
 }
 
 bool ConditionCheck::holds() const noexcept { return compare(value.get(), comparison, threshold); }

@@ -99,4 +99,8 @@ std::optional<ResolvedScenario> resolve_scenario(const scenario::ScenarioSpec& s
                                                  plant::Plant& plant,
                                                  plantdef::Diagnostics& diagnostics);
 
+// One condition ("omega > 800") bound to the plant, for a caller's own stop.
+std::optional<ConditionCheck> resolve_condition(const scenario::Condition& condition, plant::Plant& plant,
+                                                plantdef::Diagnostics& diagnostics);
+
 }  // namespace cadmus::run

@@ -23,6 +23,7 @@ class Parser : private YamlReader {
  public:
   Parser(std::vector<std::string> lines, plantdef::Diagnostics& d) : YamlReader(std::move(lines), d) {}
   void parse(const YAML::Node& root, ScenarioSpec& s);
+  std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
 
  private:
   std::optional<VariableRef> variable(const YAML::Node& n, const std::string& what);
@@ -36,7 +37,6 @@ class Parser : private YamlReader {
   void disturbances(const YAML::Node& n, std::vector<DisturbanceBinding>& out);
   void source_fields(const YAML::Node& v, DisturbanceBinding& d);
   void gcode_fields(const YAML::Node& v, DisturbanceBinding& d, const std::string& context);
-  std::optional<Condition> condition(const YAML::Node& n, const std::string& what);
   void conditions(const YAML::Node& n, const std::string& what, std::vector<Condition>& out);
   void events(const YAML::Node& n, std::vector<Event>& out);
   void actions(const YAML::Node& e, Event& ev);
@@ -738,6 +738,31 @@ std::optional<ScenarioSpec> parse_scenario(const std::filesystem::path& file,
   s.folder = file.parent_path().string();
   Parser(std::move(document->lines), diagnostics).parse(document->root, s);
   return s;
+}
+
+std::optional<ScenarioSpec> parse_scenario_text(const std::string& text, const std::filesystem::path& as_file,
+                                                plantdef::Diagnostics& diagnostics) {
+  auto document = plantdef::load_yaml_text(text, diagnostics);
+  if (!document) return std::nullopt;
+  ScenarioSpec s;
+  s.file = as_file.string();
+  s.folder = as_file.parent_path().string();
+  Parser(std::move(document->lines), diagnostics).parse(document->root, s);
+  return s;
+}
+
+std::optional<Condition> parse_condition(const std::string& text, const std::string& what,
+                                         plantdef::Diagnostics& diagnostics) {
+  Parser parser({}, diagnostics);
+  return parser.condition(YAML::Node(text), what);
+}
+
+bool is_yaml_map(const std::filesystem::path& file) {
+  try {
+    return YAML::LoadFile(file.string()).IsMap();
+  } catch (const YAML::Exception&) {
+    return false;
+  }
 }
 
 bool looks_like_scenario(const std::filesystem::path& file) {

@@ -13,7 +13,18 @@ namespace cadmus::scenario {
 std::optional<ScenarioSpec> parse_scenario(const std::filesystem::path& file,
                                            plantdef::Diagnostics& diagnostics);
 
+// The same for text in memory that reads as if it were `as_file` (its folder
+// is where relative paths are taken from, its name what messages say).
+std::optional<ScenarioSpec> parse_scenario_text(const std::string& text, const std::filesystem::path& as_file,
+                                                plantdef::Diagnostics& diagnostics);
+
+// "omega > 800", "theta[1] <= -0.5", as a scenario's conditions are written.
+std::optional<Condition> parse_condition(const std::string& text, const std::string& what,
+                                         plantdef::Diagnostics& diagnostics);
+
 // True when the file's top level has a `plant:` field: a scenario, not a plant.
 bool looks_like_scenario(const std::filesystem::path& file);
+// True when the file is YAML whose top level is a mapping.
+bool is_yaml_map(const std::filesystem::path& file);
 
 }  // namespace cadmus::scenario

@@ -206,7 +206,7 @@ int main(int argc, char** argv) {
           std::chrono::nanoseconds(std::max<std::int64_t>(0, deadline - now)));
     }
     live.running.store(false);
-    live.status.store(loop.stopped() ? 1 : 0);  // RunStatus::stopped or finished
+    live.status.store(loop.stopped() ? cadmus::run::RunStatus::stopped : cadmus::run::RunStatus::finished);
     monitor.sink().close();
     std::printf("fixture: %s after %lld steps, t = %g s\n", loop.stopped() ? "stopped" : "finished",
                 static_cast<long long>(plant.step_index()), plant.time_s());

@@ -4,7 +4,7 @@
 # only where node, Chromium and the built UI are; the screenshot lands in
 # ${PROJECT_BINARY_DIR}/tests/browser.
 add_executable(monitor_fixture ${CMAKE_CURRENT_SOURCE_DIR}/browser/monitor_fixture.cpp)
-target_link_libraries(monitor_fixture PRIVATE cadmus_core cadmus_warnings)
+target_link_libraries(monitor_fixture PRIVATE cadmus_all cadmus_warnings)
 target_include_directories(monitor_fixture PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # The monitor on a run that records nothing still streams the plant's variables.

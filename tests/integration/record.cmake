@@ -1,23 +1,13 @@
 # The recording (docs/recording.md): the binary log's exports checked by
 # independent readers (Python's csv module, numpy, scipy.io.loadmat, Octave).
 
-# libmatio (MAT export) and zlib (chunk checksums) belong to cadmus_core; until
-# src/CMakeLists.txt links them itself, they are linked from here.
-get_target_property(cadmus_core_links cadmus_core LINK_LIBRARIES)
-if(NOT cadmus_core_links MATCHES "MATIO")
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-  find_package(ZLIB REQUIRED)
-  target_link_libraries(cadmus_core PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
-endif()
-
 # record_tool writes a log of known values through LogRecorder, and runs the
 # `export` subcommand exactly as `cadmus export` does (export_command.cpp).
 set(record_out ${PROJECT_BINARY_DIR}/tests/record)
 add_executable(record_tool integration/record_tool.cpp
   ${PROJECT_SOURCE_DIR}/apps/cadmus/export_command.cpp)
 target_include_directories(record_tool PRIVATE ${PROJECT_SOURCE_DIR}/apps/cadmus)
-target_link_libraries(record_tool PRIVATE cadmus_core cadmus_warnings fmt::fmt CLI11::CLI11)
+target_link_libraries(record_tool PRIVATE cadmus_all cadmus_warnings fmt::fmt CLI11::CLI11)
 
 add_test(NAME record_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${record_out})
 set_tests_properties(record_clean PROPERTIES FIXTURES_SETUP record_clean LABELS integration)

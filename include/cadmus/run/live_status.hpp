@@ -4,6 +4,8 @@
 // nanoseconds); the exact ones come with the run's result.
 #pragma once
 
+#include "cadmus/run/run_status.hpp"
+
 #include <array>
 #include <atomic>
 #include <bit>
@@ -31,7 +33,7 @@ struct LiveStatus {
   std::atomic<std::uint64_t> lost_records{0};
   std::atomic<bool> paused{false};
   std::atomic<bool> running{false};      // false before the first step and after the end
-  std::atomic<int> status{-1};           // RunStatus once ended, -1 while running
+  std::atomic<RunStatus> status{RunStatus::running};  // why it ended, once it has
   LiveHistogram compute;                  // per step
   LiveHistogram latency;                  // realtime/scaled wake-up after the deadline
 };

@@ -227,14 +227,17 @@ inline std::uint16_t reply_value(const Bytes& r, std::size_t read_index) {
   return static_cast<std::uint16_t>(r.at(at) << 8 | r.at(at + 1));
 }
 
-// Expects `open()` to throw cadmus::Error (invalid_argument) with `fragment` in its message.
+// Expects `open()` to throw cadmus::Error with `code` and `fragment` in its message:
+// invalid_argument for a setting that can never work, link_open or bind for a
+// device or socket the system would not give.
 template <typename Open>
-void expect_open_refused(Open&& open, const std::string& fragment) {
+void expect_open_refused(Open&& open, const std::string& fragment,
+                         cadmus::ErrorCode code = cadmus::ErrorCode::invalid_argument) {
   try {
     open();
     ADD_FAILURE() << "opened a link that should fail with: " << fragment;
   } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
+    EXPECT_EQ(e.code(), code) << e.what();
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
 }

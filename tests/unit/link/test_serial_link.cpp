@@ -331,8 +331,8 @@ TEST(SerialLink, SurvivesTheControllerHangingUp) {
 }
 
 void expect_refused(const SerialSettings& s, bool lockstep, RegisterMap& map,
-                    const std::string& fragment) {
-  expect_open_refused([&] { SerialLink link(s, map, lockstep); }, fragment);
+                    const std::string& fragment, cadmus::ErrorCode code = cadmus::ErrorCode::invalid_argument) {
+  expect_open_refused([&] { SerialLink link(s, map, lockstep); }, fragment, code);
 }
 
 TEST(SerialLink, RefusesBadSettingsBeforeTheRun) {
@@ -342,9 +342,11 @@ TEST(SerialLink, RefusesBadSettingsBeforeTheRun) {
   const SerialSettings good = settings_for(pty);
   SerialSettings s = good;
   s.device = "/dev/cadmus-no-such-tty";
-  expect_refused(s, false, map, "serial device '/dev/cadmus-no-such-tty': no such device");
+  expect_refused(s, false, map, "serial device '/dev/cadmus-no-such-tty': no such device",
+                 cadmus::ErrorCode::link_open);
   s.device = "/dev/null";
-  expect_refused(s, false, map, "serial device '/dev/null': not a serial device");
+  expect_refused(s, false, map, "serial device '/dev/null': not a serial device",
+                 cadmus::ErrorCode::link_open);
   s.device = "";
   expect_refused(s, false, map, "serial device path is empty");
   s = good;
@@ -372,7 +374,8 @@ TEST(SerialLink, RefusesADeviceAlreadyInUse) {
   PtyPair pty;
   RegisterMap map({{0, "u", Direction::command, Encoding::signed_scaled}});
   SerialLink first(settings_for(pty), map, false);
-  expect_refused(settings_for(pty), false, map, "serial device '" + pty.slave_path() + "': busy");
+  expect_refused(settings_for(pty), false, map, "serial device '" + pty.slave_path() + "': busy",
+                 cadmus::ErrorCode::link_open);
   {
     auto again = [&] { SerialLink second(settings_for(pty), map, false); };
     EXPECT_THROW(again(), cadmus::Error);

@@ -321,8 +321,8 @@ TEST(UdpLink, AnswersAHeldRequestWhenTheRunEnds) {
 }
 
 void expect_refused(const UdpSettings& s, RegisterMap& map, bool lockstep,
-                    const std::string& fragment) {
-  expect_open_refused([&] { UdpLink link(s, map, lockstep); }, fragment);
+                    const std::string& fragment, cadmus::ErrorCode code = cadmus::ErrorCode::invalid_argument) {
+  expect_open_refused([&] { UdpLink link(s, map, lockstep); }, fragment, code);
 }
 
 TEST(UdpLink, RefusesAPortInUseAndBadAddresses) {
@@ -331,12 +331,12 @@ TEST(UdpLink, RefusesAPortInUseAndBadAddresses) {
   UdpLink first(ephemeral, map, false);
   const int port = first.bound_port();
   expect_refused({"127.0.0.1", port}, map, false,
-                 "UDP port " + std::to_string(port) + " on 127.0.0.1 is already in use");
+                 "UDP port " + std::to_string(port) + " on 127.0.0.1 is already in use", cadmus::ErrorCode::bind);
   expect_refused({"300.1.2.3", 5600}, map, false,
                  "UDP bind address '300.1.2.3' is not a numeric IPv4 address");
   expect_refused({"localhost", 5600}, map, false, "'localhost' is not a numeric IPv4 address");
   expect_refused({"192.0.2.1", 0}, map, false,
-                 "UDP bind address '192.0.2.1' is not an address of this machine");
+                 "UDP bind address '192.0.2.1' is not an address of this machine", cadmus::ErrorCode::bind);
   expect_refused({"127.0.0.1", 70000}, map, false, "UDP port 70000 is outside 0..65535");
   expect_refused({"127.0.0.1", -1}, map, false, "UDP port -1 is outside 0..65535");
   expect_refused(ephemeral, sensors_only, true, "lockstep needs at least one command register");

@@ -75,7 +75,7 @@ TEST(PlantCorpus, AMissingFileIsNamed) {
   cadmus::plantdef::Diagnostics d("no/such/plant.yaml");
   cadmus::plantdef::PlantSpec spec;
   EXPECT_FALSE(cadmus::plantdef::check_plant("no/such/plant.yaml", d, spec));
-  EXPECT_NE(d.format().find("no/such/plant.yaml:0:0: cannot open plant file"), std::string::npos);
+  EXPECT_NE(d.format().find("no/such/plant.yaml: cannot open plant file"), std::string::npos);
 }
 
 }  // namespace

@@ -243,7 +243,7 @@ TEST(MonitorCommands, AFullQueueIsRefusedWith503AndChangesNothing) {
 
 TEST(MonitorCommands, AnEndedRunTakesNoMoreCommands) {
   Running m;
-  m.status.status = 0;  // finished
+  m.status.status = cadmus::run::RunStatus::finished;
   const auto r = post_json(m.port(), R"({"command":"resume"})");
   EXPECT_EQ(r.status, 409);
   EXPECT_TRUE(m.drain().empty());

@@ -105,7 +105,7 @@ TEST(MonitorServer, StatusBeforeTheFirstStepHasNoRealTimeFactor) {
 
 TEST(MonitorServer, StatusNamesHowTheRunEnded) {
   Running m;
-  m.status.status = 1;  // RunStatus::stopped
+  m.status.status = cadmus::run::RunStatus::stopped;
   const auto j = body_json(http(m.port(), "GET", "/api/status"));
   EXPECT_EQ(j["status"], "stopped");
   EXPECT_EQ(j["ended"], true);

@@ -1,0 +1,84 @@
+#include "controller_link.hpp"
+
+#include <fcntl.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "cadmus/error.hpp"
+#include "cadmus/link/serial_link.hpp"
+#include "cadmus/link/udp_link.hpp"
+
+namespace cadmus {
+namespace {
+
+std::unique_ptr<PtyPair> open_pty() {
+  auto p = std::make_unique<PtyPair>();
+  p->master = posix_openpt(O_RDWR | O_NOCTTY);
+  if (p->master < 0 || grantpt(p->master) != 0 || unlockpt(p->master) != 0) {
+    throw Error(ErrorCode::link_open,
+                std::string("cannot create a pty pair for the controller link: ") + std::strerror(errno));
+  }
+  fcntl(p->master, F_SETFD, FD_CLOEXEC);  // the controller must not hold the master open
+  p->slave_path = ptsname(p->master);
+  return p;
+}
+
+link::SerialSettings serial_settings(const scenario::ScenarioSpec& s) {
+  // A scaled clock runs the inter-byte timeout in simulated time.
+  const double time_scale = s.clock.mode == scenario::ClockMode::scaled ? 1.0 / s.clock.factor : 1.0;
+  link::SerialSettings serial;
+  serial.device = s.link.device;
+  serial.baud = s.link.baud;
+  serial.parity = s.link.parity;
+  serial.data_bits = s.link.data_bits;
+  serial.stop_bits = s.link.stop_bits;
+  serial.inter_byte_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
+      std::chrono::duration<double>(s.link.inter_byte_timeout_s * time_scale));
+  return serial;
+}
+
+}  // namespace
+
+PtyPair::~PtyPair() {
+  if (master >= 0) ::close(master);
+}
+
+void ControllerLink::close() noexcept {
+  link.reset();
+  pty.reset();
+}
+
+ControllerLink open_controller_link(const scenario::ScenarioSpec& s, link::RegisterMap& map) {
+  ControllerLink out;
+  const bool lockstep = s.clock.mode == scenario::ClockMode::lockstep;
+  switch (s.link.transport) {
+    case scenario::Transport::none: break;
+    case scenario::Transport::serial: {
+      const auto serial = serial_settings(s);
+      if (s.link.device == "pty") {
+        out.pty = open_pty();
+        out.device = out.pty->slave_path;
+        out.link = link::open_serial_protoc16_fd(out.pty->master, serial, map, lockstep);
+      } else {
+        out.device = s.link.device;
+        out.link = link::open_serial_protoc16(serial, map, lockstep);
+      }
+      break;
+    }
+    case scenario::Transport::udp: {
+      link::UdpSettings udp;
+      udp.bind_address = s.link.bind_address;
+      udp.port = s.link.port;
+      out.link = link::open_udp(udp, map, lockstep);
+      out.port = out.link->port();
+      out.device = s.link.bind_address;
+      break;
+    }
+  }
+  return out;
+}
+
+}  // namespace cadmus

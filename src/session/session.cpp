@@ -1,0 +1,342 @@
+// A Session's life after opening: start (link, recordings, monitor,
+// controller program, real-time setup), stepping through the executive,
+// changes between steps, and the end (docs/api.md).
+#include "cadmus/session.hpp"
+
+#include <chrono>
+#include <thread>
+
+#include "assignment.hpp"
+#include "cadmus/record/dat_export.hpp"
+#include "cadmus/record/log_reader.hpp"
+#include "cadmus/record/mat_export.hpp"
+#include "scenario/parse_scenario.hpp"
+#include "session_impl.hpp"
+
+namespace cadmus {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void out_of_order(const std::string& what) { throw Error(ErrorCode::state_machine, what); }
+
+run::ExecutiveOptions executive_options(Session::Impl& s) {
+  run::ExecutiveOptions eo;
+  eo.clock = s.spec.clock;
+  eo.interrupt = s.options.interrupt;
+  eo.stop = &s.stop_request;
+  eo.record_every = static_cast<std::uint64_t>(s.spec.record.every);
+  eo.commands = s.monitor ? &s.commands : nullptr;
+  eo.live = &s.live;
+  eo.start_paused = s.spec.monitor.enabled && s.spec.monitor.start_paused;
+  return eo;
+}
+
+}  // namespace
+
+bool is_scenario_file(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return true;  // opening it says what is wrong
+  return scenario::looks_like_scenario(file) || !scenario::is_yaml_map(file);
+}
+
+bool CallbackSink::push(std::span<const double> record) noexcept {
+  try {
+    f_(record);
+  } catch (...) {
+    return false;  // a callback's failure must not end the step; the record counts as taken
+  }
+  ++written_;
+  return true;
+}
+
+// Every recording is the binary log (readable after a crash, docs/recording.md);
+// a .csv is also written as the run goes, a .mat or .dat exported from the log
+// at the end.
+void Session::Impl::open_recordings() {
+  if (spec.record.file.empty()) return;
+  const fs::path path = fs::path(spec.record.file);
+  const std::string format = path.extension().string();
+  if (format != ".csv" && format != ".mat" && format != ".dat" && format != ".cadlog") {
+    throw Error(ErrorCode::invalid_argument,
+                "recording '" + spec.record.file + "': the name must end in .csv, .mat, .dat or .cadlog");
+  }
+  recordings.path = path;
+  recordings.log_path = format == ".cadlog" ? path : fs::path(spec.record.file + ".cadlog");
+  recordings.log = std::make_unique<record::LogRecorder>(recordings.log_path, layout, plant->variables());
+  if (format == ".csv") recordings.csv = std::make_unique<run::CsvRecorder>(path, layout, plant->variables());
+}
+
+void Session::Impl::open_monitor() {
+  if (!spec.monitor.enabled) return;
+  monitor::MonitorOptions mo;
+  mo.bind_address = spec.monitor.bind_address;
+  mo.port = spec.monitor.port;
+  mo.token = spec.monitor.token;
+  mo.stream_rate_hz = spec.monitor.rate_hz;
+  mo.web_root = CADMUS_WEB_ROOT;
+  mo.default_plots = first_plots;
+  for (const auto& b : spec.link.registers) {
+    if (b.spec.direction == link::Direction::sensor) {
+      mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});
+    }
+  }
+  monitor = std::make_unique<monitor::MonitorServer>(mo, layout, plant->variables(), commands, live);
+}
+
+void Session::Impl::start_controller() {
+  if (!spec.controller) return;
+  const std::string folder = !spec.controller->working_dir.empty() ? spec.controller->working_dir
+                             : spec.folder.empty()                 ? std::string(".")
+                                                                   : spec.folder;
+  controller = std::make_unique<run::ControllerProcess>(spec.controller->command, link.device, link.port, folder,
+                                                         options.controller_output);
+  report.controller = controller->program();
+}
+
+run::RunStatus Session::Impl::advance(const run::Hold& hold) {
+  executive->advance(hold);
+  return executive->result().status;
+}
+
+void Session::Impl::finish() {
+  if (finished) return;
+  finished = true;
+  if (!started) {
+    report.status = run::RunStatus::stopped;
+    report.reason = "never started";
+    return;
+  }
+  auto result = executive->finish();
+  result.warnings = report.warnings;
+  // A UDP controller learns the run's end from the status of its next reply:
+  // keep answering (finished or stalled, no more steps) until it exits. A
+  // serial one learns it when the line hangs up: close the link at once.
+  if (controller && link.link && spec.link.transport == scenario::Transport::udp) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.controller->exit_timeout_s);
+    while (controller->running() && std::chrono::steady_clock::now() < end) {
+      link.link->poll(std::chrono::milliseconds(20));
+    }
+  }
+  if (link.link) {
+    report.link = link.link->counters();
+    report.link_name = link.link->describe();
+  }
+  if (map) report.registers = map->counters();
+  link.close();
+  if (controller) report.controller_ending = controller->finish(spec.controller->exit_timeout_s);
+  fill_report(*this, result);
+  realtime.reset();
+  export_recording();
+  if (monitor) linger();
+}
+
+// A .mat or .dat recording is made from the binary log once it is closed.
+void Session::Impl::export_recording() {
+  const std::string format = recordings.path.extension().string();
+  if (!recordings.log || (format != ".mat" && format != ".dat")) return;
+  const record::LogReader log(recordings.log_path);
+  run::RecordingReport r;
+  r.format = format.substr(1);
+  if (format == ".mat") {
+    r.path = recordings.path.string();
+    r.written = record::export_mat(log, recordings.path, {}, record::MatVersion::v5).size();
+  } else {
+    r.path = (recordings.path.parent_path() / recordings.path.stem()).string() + "_*.dat";
+    r.written = record::export_dat(log, recordings.path.parent_path() / recordings.path.stem(), {}).size();
+  }
+  report.recordings.push_back(r);
+}
+
+// The page shows the score once the run has ended, for `linger` seconds more.
+void Session::Impl::linger() {
+  std::vector<monitor::MonitorServer::ScoreLine> lines;
+  for (const auto& f : report.score) lines.push_back({f.name, f.unit, f.what, f.value});
+  monitor->set_score(lines);
+  if (!(spec.monitor.linger_s > 0)) return;
+  if (options.on_linger) options.on_linger(spec.monitor.linger_s, monitor->url());
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.monitor.linger_s);
+  while (std::chrono::steady_clock::now() < end && !(options.interrupt && options.interrupt->load())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+Session::Session(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {
+  auto& r = impl_->report;
+  r.step_s = impl_->plant->sample_time_s();
+  r.seed = impl_->spec.seed;
+  r.overrun_policy = impl_->spec.clock.overrun == scenario::OverrunPolicy::skip ? "skip" : "catch_up";
+  switch (impl_->spec.clock.mode) {
+    case scenario::ClockMode::offline: r.clock = "offline"; break;
+    case scenario::ClockMode::realtime: r.clock = "realtime"; break;
+    case scenario::ClockMode::scaled: r.clock = "scaled"; break;
+    case scenario::ClockMode::lockstep: r.clock = "lockstep"; break;
+  }
+}
+
+Session::Session(Session&&) noexcept = default;
+Session& Session::operator=(Session&&) noexcept = default;
+
+Session::~Session() {
+  if (!impl_ || !impl_->started || impl_->finished) return;
+  try {
+    impl_->finish();
+  } catch (...) {  // a destructor must not throw; finish() itself reports what it can
+  }
+}
+
+Session Session::open(const fs::path& file, SessionOptions options) {
+  if (options.plant_offline) return Session(open_plant_offline(file, std::move(options)));
+  return Session(open_scenario_file(file, std::move(options)));
+}
+
+Session Session::open_text(std::string_view yaml, const fs::path& folder, SessionOptions options) {
+  const fs::path as_file = options.as_file.empty() ? folder / "scenario.yaml" : folder / options.as_file;
+  return Session(open_scenario_text(std::string(yaml), as_file, std::move(options)));
+}
+
+const fs::path& Session::file() const noexcept { return impl_->file; }
+
+const plant::Plant& Session::plant() const noexcept { return *impl_->plant; }
+const std::vector<plant::VariableInfo>& Session::variables() const noexcept { return impl_->plant->variables(); }
+
+const plant::VariableInfo& Session::variable(std::string_view name) const {
+  return variables()[resolve_name(*impl_->plant, name, "variable").variable];
+}
+
+double Session::get(std::string_view name) const {
+  const auto a = resolve_name(*impl_->plant, name, "get");
+  return impl_->plant->handle(a.variable, a.element).get();
+}
+
+void Session::set(std::string_view name, double value) {
+  auto& s = *impl_;
+  if (s.finished || (s.executive && s.executive->ended())) out_of_order("set " + std::string(name) + ": the run has ended");
+  auto a = resolve_name(*s.plant, name, "set " + std::string(name));
+  a.value = value;
+  check_assignment(*s.plant, a, "set " + std::string(name));
+  if (!s.executive) {  // before the start: as the scenario's own values
+    s.plant->handle(a.variable, a.element).set(value);
+    s.plant->refresh_outputs();
+    return;
+  }
+  run::Command c;
+  c.kind = run::CommandKind::set_variable;
+  c.variable = static_cast<std::uint32_t>(a.variable);
+  c.element = static_cast<std::uint32_t>(a.element);
+  c.value = value;
+  s.executive->apply(c, run::EventSource::api);
+}
+
+const run::RecordLayout& Session::layout() const noexcept { return impl_->layout; }
+
+void Session::add_sink(run::RecordSink& sink) {
+  if (impl_->started) out_of_order("add_sink: the run has started");
+  impl_->extra_sinks.push_back(&sink);
+}
+
+void Session::on_record(std::function<void(std::span<const double>)> callback) {
+  if (impl_->started) out_of_order("on_record: the run has started");
+  impl_->callbacks.push_back(std::make_unique<CallbackSink>(std::move(callback)));
+}
+
+void Session::start() {
+  auto& s = *impl_;
+  if (s.started) return;
+  if (s.finished) out_of_order("start: the session has finished");
+  if (s.spec.link.transport != scenario::Transport::none) {
+    std::vector<link::RegisterSpec> specs;
+    for (const auto& r : s.spec.link.registers) specs.push_back(r.spec);
+    s.map = std::make_unique<link::RegisterMap>(specs);
+    s.link = open_controller_link(s.spec, *s.map);
+  }
+  s.open_recordings();
+  s.open_monitor();
+  s.start_controller();
+  s.realtime.emplace(run::prepare_realtime(s.spec.clock));  // held until the run ends
+  s.report.warnings = s.realtime->warnings;
+  std::vector<run::RecordSink*> sinks;
+  if (s.recordings.log) sinks.push_back(s.recordings.log.get());
+  if (s.recordings.csv) sinks.push_back(s.recordings.csv.get());
+  if (s.monitor) sinks.push_back(&s.monitor->sink());
+  for (auto* sink : s.extra_sinks) sinks.push_back(sink);
+  for (auto& c : s.callbacks) sinks.push_back(c.get());
+  s.executive = std::make_unique<run::Executive>(*s.plant, *s.resolved, s.link.link.get(), s.map.get(), sinks,
+                                                 executive_options(s));
+  s.started = true;
+  s.executive->begin();
+}
+
+std::string Session::monitor_url() const { return impl_->monitor ? impl_->monitor->url() : std::string(); }
+std::string Session::controller_device() const { return impl_->link.device; }
+int Session::link_port() const noexcept { return impl_->link.port; }
+std::string Session::link_description() const {
+  return impl_->link.link ? impl_->link.link->describe() : std::string();
+}
+bool Session::starts_controller() const noexcept { return impl_->spec.controller.has_value(); }
+double Session::start_timeout_s() const noexcept { return impl_->spec.clock.start_timeout_s; }
+const std::vector<std::string>& Session::warnings() const noexcept { return impl_->report.warnings; }
+
+run::RunStatus Session::step(std::int64_t periods) {
+  start();
+  if (periods < 1) throw Error(ErrorCode::invalid_argument, "step: the number of periods must be at least 1");
+  impl_->pause_request.store(false);
+  run::Hold hold;
+  hold.at_step = impl_->plant->step_index() + periods;
+  hold.request = &impl_->pause_request;
+  return impl_->advance(hold);
+}
+
+run::RunStatus Session::run() {
+  start();
+  impl_->pause_request.store(false);
+  run::Hold hold;
+  hold.request = &impl_->pause_request;
+  return impl_->advance(hold);
+}
+
+run::RunStatus Session::run_until(std::string_view condition) {
+  auto& s = *impl_;
+  plantdef::Diagnostics d("run_until");
+  const auto parsed = scenario::parse_condition(std::string(condition), "condition", d);
+  std::optional<run::ConditionCheck> check;
+  if (parsed) check = run::resolve_condition(*parsed, *s.plant, d);
+  if (!check || !d.empty()) {
+    std::vector<Diagnostic> problems;
+    for (const auto& p : d.list()) problems.push_back({"run_until", 0, 0, p.message});
+    throw Error(ErrorCode::validation, problems);
+  }
+  start();
+  s.until = *check;
+  s.pause_request.store(false);
+  run::Hold hold;
+  hold.when = &*s.until;
+  hold.request = &s.pause_request;
+  return s.advance(hold);
+}
+
+void Session::pause() noexcept { impl_->pause_request.store(true); }
+void Session::stop() noexcept { impl_->stop_request.store(true); }
+
+run::RunStatus Session::status() const noexcept {
+  if (impl_->finished) return impl_->report.status;
+  return impl_->executive ? impl_->executive->result().status : run::RunStatus::running;
+}
+
+Session::Progress Session::progress() const noexcept {
+  const auto& live = impl_->live;
+  return {live.steps.load(std::memory_order_relaxed), live.simulated_s.load(std::memory_order_relaxed),
+          live.wall_s.load(std::memory_order_relaxed), impl_->spec.duration_s};
+}
+
+std::int64_t Session::steps() const noexcept { return impl_->plant->step_index(); }
+double Session::time_s() const noexcept { return impl_->plant->time_s(); }
+
+const run::RunReport& Session::finish() {
+  impl_->finish();
+  return impl_->report;
+}
+
+const run::RunReport& Session::report() const noexcept { return impl_->report; }
+
+}  // namespace cadmus
