@@ -1,4 +1,4 @@
-// The binary log recorder under the load of SPEC section 9's monitor case: 32
+// The binary log recorder under the load of a monitored run (thesis section 4.3.3): 32
 // channels at 10 kHz from a producer thread on absolute deadlines, with the
 // recorder thread's CPU share from /proc/self/task/<tid>/stat against wall
 // time; the CSV recorder under the same load is the peer (BENCHMARKS.md

@@ -21,7 +21,7 @@ namespace {
 using cadmus::bench::CncAxesRhs;
 using State = CncAxesRhs::State;
 
-constexpr double step_s = 1e-3;  // the runtime's 1 ms step (SPEC section 6)
+constexpr double step_s = 1e-3;  // the runtime's 1 ms step (thesis chapter 6)
 
 // Steps before state and stepper go back to their saved start: long enough
 // (1 s of machine time) for the axes to pass through backlash and friction

@@ -1,5 +1,5 @@
-// Right-hand side of the 3-axis CNC milling centre with backlash (SPEC section
-// 6), written out by hand. It is what the steppers are benchmarked on, and the
+// Right-hand side of the 3-axis CNC milling centre with backlash (thesis
+// chapter 6), written out by hand. It is what the steppers are benchmarked on, and the
 // reference a generated plant is to be checked against, so it favours a literal
 // reading of the equations over speed.
 //
@@ -9,9 +9,9 @@
 //   pos    [m]      table position, x           (offset 2)
 //   vel    [m/s]    table speed, x'             (offset 3)
 //
-// Equations per axis (thesis numbering as in SPEC section 6):
+// Equations per axis (thesis numbering, chapter 6):
 //   (6.2)  J theta'' = T_m - h_s/(2 pi eta_s) F_s - (b |theta'|^(2/3) + T_f) sgn(theta')
-//          ((6.9) prints |theta'|^2; SPEC fixes the exponent to 2/3 on all axes)
+//          ((6.9) prints |theta'|^2; departure D19 in docs/sources.md: 2/3 on all axes)
 //   (6.1)  m x'' = F_s - F_cut - F_f sgn(x')        (z also - W, W = m_z g, 6.10/6.13)
 //   (6.3)  F_s = k (d - D/2)  for d >  D/2
 //              = 0            for |d| <= D/2
@@ -41,7 +41,7 @@ struct CncAxesRhs {
 
   static constexpr std::size_t z_axis = 2;
 
-  // SPEC Table 6.1, in axis order x, y, z.
+  // thesis Table 6.1, in axis order x, y, z.
   static constexpr std::array<double, axes> mass_kg{130.0, 331.97, 260.0};
   static constexpr std::array<double, axes> dry_friction_force_n{200.0, 200.0, 200.0};
   static constexpr std::array<double, axes> inertia_kg_m2{7.9941e-3, 16.4838e-3, 19.7446e-3};
@@ -53,8 +53,8 @@ struct CncAxesRhs {
   // Table travel [m] per radian of screw rotation, h_s / (2 pi).
   static constexpr double lead_m_per_rad = screw_lead_m / (2 * std::numbers::pi);
 
-  // Backlash width D and contact stiffness k are NOT from the source (SPEC:
-  // "not given: choose, document"). These are benchmark choices, not
+  // Backlash width D and contact stiffness k are NOT from the source (the
+  // thesis does not give them; docs/sources.md). These are benchmark choices, not
   // validated parameters of the machine; with them the contact mode is about
   // 280 rad/s, well inside RK4's stability limit at h = 1 ms.
   static constexpr double backlash_m = 20e-6;

@@ -1,4 +1,4 @@
-// The spindle drive (SPEC section 5): J w' = T_m - T_d - b w, theta' = w, with
+// The spindle drive (thesis chapter 5): J w' = T_m - T_d - b w, theta' = w, with
 // the envelope-A motor (35 N m, 1500 rpm, 8000 rpm) sampled at 1 ms. The motor
 // torque is decided once per sample from the speed at the sample's start and
 // held (zero-order hold), so the RK4 ODE and the ZOH difference equations
@@ -51,7 +51,7 @@ int run_spindle_demo(const SpindleDemoOptions& options) {
   solve::Rk4<State> rk4;
   State ode{0.0, 0.0};
 
-  // Difference-equation form: ZOH of omega/T and theta/T (SPEC section 3).
+  // Difference-equation form: ZOH of omega/T and theta/T (thesis eqs. 5.1-5.2; departure D16).
   const auto speed_tf = solve::TransferFunction::continuous({1.0}, {inertia_kgm2, viscous_nms});
   const auto angle_tf =
       solve::TransferFunction::continuous({1.0}, {inertia_kgm2, viscous_nms, 0.0});
@@ -61,7 +61,7 @@ int run_spindle_demo(const SpindleDemoOptions& options) {
   const auto steps = static_cast<std::int64_t>(std::llround(options.duration_s / sample_s));
   const auto every = std::max<std::int64_t>(1, std::llround(options.print_every_s / sample_s));
 
-  fmt::print("Spindle drive, SPEC section 5: J = {} kg m^2, b = {} N m s/rad, T = {} ms\n",
+  fmt::print("Spindle drive, thesis chapter 5: J = {} kg m^2, b = {} N m s/rad, T = {} ms\n",
              inertia_kgm2, viscous_nms, sample_s * 1e3);
   fmt::print("motor envelope A: 35 N m to 1500 rpm, constant {:.2f} kW to 8000 rpm\n",
              motor.rated_power_w() / 1e3);

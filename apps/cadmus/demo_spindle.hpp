@@ -1,4 +1,4 @@
-// `cadmus demo spindle`: the spindle drive of SPEC section 5 under a constant
+// `cadmus demo spindle`: the spindle drive of thesis chapter 5 under a constant
 // torque command, solved two ways side by side (RK4 ODE and ZOH difference
 // equations), printed as a table.
 #pragma once

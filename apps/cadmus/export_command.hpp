@@ -1,5 +1,5 @@
 // `cadmus export LOG --format csv|mat|dat --out PATH`: a binary log turned
-// into files for other tools (SPEC section 9; docs/recording.md "Exports").
+// into files for other tools (thesis sections 4.3.3 and 6.3.1; docs/recording.md "Exports").
 #pragma once
 
 #include <cstdint>

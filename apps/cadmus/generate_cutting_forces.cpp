@@ -1,6 +1,6 @@
 // Writes <name>_Fx.dat, <name>_Fy.dat and <name>_Fz.dat, each axis to its own
-// file with all three scaled by one factor (SPEC section 6's Fixes of listing
-// B.24), and reports the peak resultant of the float32 values written.
+// file with all three scaled by one factor (departures D21-D22 in docs/sources.md,
+// listing B.24), and reports the peak resultant of the float32 values written.
 #include "generate_cutting_forces.hpp"
 
 #include <fmt/core.h>
@@ -62,7 +62,7 @@ int run_cutting_forces(const CuttingForcesOptions& options) {
   const std::array<const char*, 3> labels{"Fx", "Fy", "Fz"};
 
   const auto& shape = settings.shape;
-  fmt::print("Cutting forces, SPEC section 6 (eqs. 6.15-6.17): {} load, peak resultant {} N\n",
+  fmt::print("Cutting forces, thesis chapter 6 (eqs. 6.15-6.17): {} load, peak resultant {} N\n",
              options.load, settings.peak_resultant_n);
   fmt::print("c = ({}, {}, {}), N_c = {}, spindle {:.0f} rpm, phi = {:.0f} deg, z at 1/{:.0f}\n",
              shape.mean_weight, shape.edge_weight, shape.eccentricity_weight, shape.cutting_edges,

@@ -1,5 +1,5 @@
-// `cadmus cutting-forces`: the three per-axis cutting-force records of SPEC
-// section 6 (eqs. 6.15-6.17) as raw little-endian float32 files.
+// `cadmus cutting-forces`: the three per-axis cutting-force records of thesis
+// section 6.2.2 (eqs. 6.15-6.17) as raw little-endian float32 files.
 #pragma once
 
 #include <string>

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   demo->require_subcommand(1);
   cadmus::app::SpindleDemoOptions spindle;
   auto* spindle_cmd =
-      demo->add_subcommand("spindle", "spindle drive (SPEC section 5) under a constant command");
+      demo->add_subcommand("spindle", "spindle drive (thesis chapter 5) under a constant command");
   spindle_cmd->add_option("--duration", spindle.duration_s, "simulated time [s]")
       ->capture_default_str();
   spindle_cmd->add_option("--command", spindle.command_nm, "torque command [N m]")
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
 
   cadmus::app::CuttingForcesOptions cutting;
   auto* cutting_cmd = app.add_subcommand(
-      "cutting-forces", "write the milling cutting-force files of SPEC section 6 (float32)");
+      "cutting-forces", "write the milling cutting-force files of thesis chapter 6 (float32)");
   cutting_cmd->add_option("--load", cutting.load, "light (1 kN), medium (2.5 kN), heavy (4 kN)")
       ->check(CLI::IsMember({"light", "medium", "heavy"}))
       ->capture_default_str();

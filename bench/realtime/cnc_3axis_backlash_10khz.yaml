@@ -2,7 +2,7 @@
 # 10 kHz real-time benchmark (bench/run_realtime.sh); only the name and the
 # step differ, so keep the equations in step with the original.
 #
-# Three feed axes of the CNC milling centre (SPEC section 6, thesis eqs.
+# Three feed axes of the CNC milling centre (thesis eqs.
 # 6.1-6.13, Table 6.1): per axis a servo motor turns a ball screw whose nut
 # drives the table through a dead-zone backlash contact; dry and 2/3-power
 # viscous friction on the screw, dry friction on the guideway; the z axis
@@ -12,7 +12,7 @@
 # values here (20 um, 1e7 N/m) are the ones bench/cnc_axes_rhs.hpp uses, so
 # that this generated plant can be measured against that hand-written one.
 name: cnc_3axis_backlash_10khz
-description: 3-axis CNC feed drives with ball-screw backlash (SPEC section 6)
+description: 3-axis CNC feed drives with ball-screw backlash (thesis chapter 6)
 solver:
   method: rk4
   step: 0.0001       # 10 kHz: the realtime benchmark's short period

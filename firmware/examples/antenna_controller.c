@@ -1,4 +1,4 @@
-/* The reference controller of the satellite-tracking antenna (SPEC section 4,
+/* The reference controller of the satellite-tracking antenna (thesis section 4.3,
  * scenarios/antenna/README.md), written as a course project would write it: one
  * loop that reads the registers, computes two torques and writes them; each
  * torque write set advances the simulation by one sampling period.
@@ -10,7 +10,7 @@
  * with e the reference minus the antenna angle (azimuth wrapped to (-pi, pi]),
  * v the antenna rate from the encoder, v_ref and a_ref from the reference's
  * differences. J, B and Tc are the plant's values seen at the antenna
- * (SPEC section 4's table): J = total inertia x N^2, B = b2 + b1 N^2,
+ * (listing B.3's constants): J = total inertia x N^2, B = b2 + b1 N^2,
  * Tc = T_c2 + T_c1 N. The gains place the closed loop's three poles at -w:
  * Kd = 3 J w - B, Kp = 3 J w^2, Ki = J w^3, with w chosen from the sampling
  * period (w T = 0.3, at most 80 rad/s: the gears' contact mode is near
@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (open_transport(&link, device, udp, baud) != 0) return 3;
-  /* SPEC section 4's table: total inertia, b2, T_c2 per axis */
+  /* listing B.3's constants: total inertia, b2, T_c2 per axis */
   axis_init(&az, 0.00017, 0.0026, 36.0, period, 1);
   axis_init(&el, 0.00015, 0.003, 18.0, period, 0);
 

@@ -1,4 +1,4 @@
-/* The 3-axis CNC controller of scenarios/cnc (SPEC section 6): per axis a PID on the motor
+/* The 3-axis CNC controller of scenarios/cnc (thesis chapter 6): per axis a PID on the motor
  * angle with velocity, acceleration, friction and (z) weight feed-forward, over Protoc16 in
  * lockstep with Cadmus. Written against the firmware library as a board program would be:
  * only the serial port and the command line are Linux's.
@@ -42,7 +42,7 @@
 #define TORQUE_SCALE 0.0625
 #define TORQUE_RAW_MAX 1023u /* 10-bit command */
 
-typedef struct axis_plant { /* Table 6.1 (thesis), SPEC section 6 */
+typedef struct axis_plant { /* thesis Table 6.1 */
   const char* name;
   double inertia_eq;  /* J_eq, kg m^2 */
   double friction_eq; /* T_f,eq, N m */

@@ -1,4 +1,4 @@
-/* Fuzzy speed control of the spindle (SPEC section 5, thesis 5.3), over the 10-bit PWM
+/* Fuzzy speed control of the spindle (thesis section 5.3), over the 10-bit PWM
  * registers of scenarios/spindle/scenario_fuzzy.yaml. The thesis names a fuzzy
  * controller (5.3, Fig. 5.17) but gives neither its rules nor its memberships: this
  * design is ours.

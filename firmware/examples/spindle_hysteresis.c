@@ -1,4 +1,4 @@
-/* Hysteresis (bang-bang) speed control of the spindle (SPEC section 5, thesis 5.3), over
+/* Hysteresis (bang-bang) speed control of the spindle (thesis section 5.3), over
  * the 10-bit PWM registers of scenarios/spindle/scenario_hysteresis.yaml.
  *
  * Full torque up while the speed is more than H below the reference, full torque down

@@ -1,4 +1,4 @@
-/* The spindle speed loop of scenarios/spindle (SPEC section 5): the register map, the
+/* The spindle speed loop of scenarios/spindle (thesis chapter 5): the register map, the
  * speed reference, and a lockstep cycle over Protoc16 that calls a control law.
  * Shared by the spindle example controllers; see scenarios/spindle/README.md. */
 #ifndef SPINDLE_LOOP_H

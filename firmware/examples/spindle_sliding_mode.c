@@ -1,4 +1,4 @@
-/* Sliding-mode speed control of the spindle (SPEC section 5, thesis 5.3), over the
+/* Sliding-mode speed control of the spindle (thesis section 5.3), over the
  * 10-bit PWM registers of scenarios/spindle/scenario_sliding_mode.yaml.
  *
  * Plant: J w' = T - b w - T_d with J = 0.07 kg m^2, b = 0.008 N m s/rad, |T| <= 35 N m,

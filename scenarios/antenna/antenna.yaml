@@ -1,4 +1,4 @@
-# The satellite-tracking antenna of the control course (SPEC section 4, thesis
+# The satellite-tracking antenna of the control course (thesis
 # section 4.3, listings B.3-B.5). Two axes, azimuth psi and elevation theta, each
 #   motor (J1, b1, T_c1) -> gear pair with backlash (N = r2/r1 = 30) -> antenna (J2, b2, T_c2)
 #   J1 theta_m'' = T_m - tau                  - b1 theta_m' - T_c1 sgn   (eq. 4.1)
@@ -56,7 +56,7 @@ parameters:
   inclination: {value: 0.2617993877991494, unit: rad, min: 0, max: 3.141592653589793, description: 15 degrees}
   node_longitude: {value: 3.151592653589793, unit: rad, min: -6.283185307179586, max: 6.283185307179586, description: "pi + 0.01: the listing's 90 degrees, Earth-fixed"}
 constants:
-  # SPEC section 4's table (listing B.3).
+  # Listing B.3's constants.
   az_total_inertia: {value: 0.00017, unit: kg m^2, description: split half to the motor}
   el_total_inertia: {value: 0.00015, unit: kg m^2}
   az_antenna_viscous: {value: 0.0026, unit: N m s/rad, description: b2; b1 = b2 (N-1)/N}

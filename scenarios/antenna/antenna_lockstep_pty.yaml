@@ -1,4 +1,4 @@
-# The satellite-tracking antenna of the control course (SPEC section 4): the
+# The satellite-tracking antenna of the control course (thesis section 4.3): the
 # controller reads the antenna's encoders, the navigation computer's reference
 # angles and the receiver's signal strength, and writes one torque per motor;
 # each pair of torque writes advances the simulation by one sampling period

@@ -1,4 +1,4 @@
-# The 3-axis CNC milling centre of the scenario (SPEC section 6, thesis
+# The 3-axis CNC milling centre of the scenario (thesis
 # section 6.2, eqs. 6.1-6.18, Table 6.1), for a controller that follows a
 # G-code tool path. Per axis a servo motor (torque envelope B, eq. 6.14)
 # turns a ball screw whose nut drives the table through a dead-zone contact
@@ -58,7 +58,7 @@ parameters:
   backlash: {value: 20e-6, unit: m, min: 0, max: 1e-3, description: "total backlash D of every nut (0: backlash off)"}
   contact_stiffness: {value: 1e8, unit: N/m, min: 1e6, max: 1e10, description: axial stiffness k of every nut}
 constants:
-  # Table 6.1 (SPEC section 6).
+  # Table 6.1 (thesis chapter 6).
   mass_x: {value: 130.0, unit: kg}
   inertia_x: {value: 7.9941e-3, unit: kg m^2, description: x screw and rotor J}
   screw_friction_x: {value: 1.1, unit: N m, description: x dry friction torque T_f}

@@ -1,5 +1,5 @@
 # The x feed axis of the CNC milling centre with backlash between screw and
-# nut (SPEC section 6, thesis eqs. 6.1-6.4, Table 6.1): the screw and the table
+# nut (thesis eqs. 6.1-6.4, Table 6.1): the screw and the table
 # are separate bodies joined by the dead-zone law on d = h theta/(2 pi) - x.
 #   J theta'' = T_m - h/(2 pi eta) F_s - (b |theta'|^(2/3) + T_f) sgn(theta')
 #   m x''     = F_s - F_cut - F_f sgn(x')

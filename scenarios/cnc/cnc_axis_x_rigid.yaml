@@ -1,4 +1,4 @@
-# The x feed axis of the CNC milling centre without backlash (SPEC section 6,
+# The x feed axis of the CNC milling centre without backlash (thesis chapter 6,
 # thesis eqs. 6.5-6.9, Table 6.1): screw, rotor and table as one body at the
 # screw, J_eq theta'' = T_m - (b |theta'|^(2/3) + T_f,eq) sgn(theta') - h/(2 pi eta) F_cut.
 # The servo motor follows torque envelope B (eq. 6.14). Dry friction holds the

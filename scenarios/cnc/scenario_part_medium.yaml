@@ -1,4 +1,4 @@
-# The sample part (sample_part.ngc) cut on the 3-axis CNC plant (SPEC section 6,
+# The sample part (sample_part.ngc) cut on the 3-axis CNC plant (thesis chapter 6,
 # thesis section 6.4) under the medium cutting load, 2.5 kN peak resultant, with
 # the per-axis controller firmware/examples/cnc_axis_controller.c over a pty,
 # the controller the timing master. Backlash is on (20 um); `--set backlash=0`

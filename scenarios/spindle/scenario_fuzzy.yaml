@@ -1,6 +1,6 @@
 # Spindle speed ramp to 1200 rpm against pulsed cutting torque from 8 s, closed by
 # an incremental fuzzy PI over a pty in lockstep, through the PWM and encoder emulators
-# (README.md; SPEC section 5). For a real board: set device to its serial port
+# (README.md; thesis chapter 5). For a real board: set device to its serial port
 # and drop `controller`.
 plant: spindle_ode.yaml
 description: "Spindle, incremental fuzzy PI, PWM torque in, encoder counts out"

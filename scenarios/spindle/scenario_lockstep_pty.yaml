@@ -1,5 +1,5 @@
 # The spindle speed loop closed by the reference PI controller over a pty
-# pair, the controller as timing master (SPEC sections 5 and 7). The
+# pair, the controller as timing master (thesis sections 5.2 and 6.3.3). The
 # controller stands in for a board on a USB-serial adapter: replace
 # `device: pty` by the adapter's path and drop `controller` to use a real one.
 plant: spindle_ode.yaml

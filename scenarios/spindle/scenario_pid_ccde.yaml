@@ -1,6 +1,6 @@
 # Spindle speed ramp to 1200 rpm against pulsed cutting torque from 8 s, closed by
 # PI (reference controller), difference-equation plant over a pty in lockstep, through the PWM and encoder emulators
-# (README.md; SPEC section 5). For a real board: set device to its serial port
+# (README.md; thesis chapter 5). For a real board: set device to its serial port
 # and drop `controller`.
 plant: spindle_ccde.yaml
 description: "Spindle, PI (reference controller), difference-equation plant, PWM torque in, encoder counts out"

@@ -1,8 +1,9 @@
-# Spindle drive of a turning centre (SPEC section 5) as constant-coefficient
+# Spindle drive of a turning centre (thesis chapter 5) as constant-coefficient
 # difference equations: the zero-order-hold discretisations of
 # omega/T_net = 1/(J s + b) and theta/T_net = 1/(J s^2 + b s) at 1 ms, which
 # are the transfer functions the thesis prints as eqs. 5.1 and 5.2
-# (SPEC section 3: 0.01428/(z - 0.9999) and (7.143e-6 z + 7.142e-6)/(z^2 - 2z + 0.9999)).
+# (0.01428/(z - 0.9999) and (7.143e-6 z + 7.142e-6)/(z^2 - 2z + 0.9999); departure D16
+# in docs/sources.md).
 name: spindle_ccde
 description: Spindle drive, ZOH difference equations with the envelope-A motor
 solver:

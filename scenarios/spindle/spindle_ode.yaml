@@ -1,4 +1,4 @@
-# Spindle drive of a turning centre (SPEC section 5, thesis chapter 5) as an
+# Spindle drive of a turning centre (thesis chapter 5) as an
 # ODE: envelope-A induction motor under direct torque control, ideal timing
 # belt (ratio 1), lumped inertia and viscous friction.
 name: spindle_ode

@@ -1,5 +1,5 @@
 // The revised encoder emulator: quantise, carry what does not fit, spread the rest
-// evenly (SPEC section 7, thesis 5.2.3.1 and 6.5).
+// evenly (thesis section 5.2.3.1 and 6.5).
 #include "cadmus/emulate/encoder_emulator.hpp"
 
 #include <algorithm>

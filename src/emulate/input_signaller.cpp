@@ -1,4 +1,4 @@
-// Collects one receipt per receiver in use before a step (SPEC section 6.3.3).
+// Collects one receipt per receiver in use before a step (thesis section 6.3.3).
 #include "cadmus/emulate/input_signaller.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Edges of fixed-period PWM (SPEC section 7).
+// Edges of fixed-period PWM (thesis section 5.2.3).
 #include "cadmus/emulate/pwm_generator.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// A 10-bit value through a PWM generator and receiver (SPEC sections 5 and 7).
+// A 10-bit value through a PWM generator and receiver (thesis sections 5.2.1 and 5.2.3).
 #include "cadmus/emulate/pwm_line.hpp"
 
 #include <string>

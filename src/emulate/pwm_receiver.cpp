@@ -1,4 +1,4 @@
-// The free-running PWM receiver's latching (SPEC section 7, thesis 5.2.3.2).
+// The free-running PWM receiver's latching (thesis section 5.2.3.2).
 #include "cadmus/emulate/pwm_receiver.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Quadrature decoding by the difference of the two phases (SPEC section 7).
+// Quadrature decoding by the difference of the two phases (thesis section 5.2.3).
 #include "cadmus/emulate/quadrature_decoder.hpp"
 
 namespace cadmus::emulate {

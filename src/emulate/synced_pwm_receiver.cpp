@@ -1,4 +1,4 @@
-// Windows opened by a sync edge, latched one period later (SPEC section 7,
+// Windows opened by a sync edge, latched one period later (thesis section 5.2.3,
 // thesis 5.2.3.2, Fig. 5.11).
 #include "cadmus/emulate/synced_pwm_receiver.hpp"
 

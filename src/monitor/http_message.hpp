@@ -1,4 +1,4 @@
-// The small part of HTTP/1.1 the monitor speaks (SPEC section 9): one request per
+// The small part of HTTP/1.1 the monitor speaks (thesis sections 4.3.3 and 6.3.1): one request per
 // connection, Content-Length bodies, responses that close the connection.
 #pragma once
 

@@ -1,5 +1,5 @@
-// A scenario as read from scenario.yaml: one test setup for a plant (SPEC
-// sections 7 and 10): overrides, clock, link and register map, disturbance
+// A scenario as read from scenario.yaml: one test setup for a plant (thesis
+// sections 1.3 and 4.3.3): overrides, clock, link and register map, disturbance
 // sources, events, stop condition, recording. Names are checked against the
 // plant later (resolve_scenario), so every item keeps where it was written.
 #pragma once

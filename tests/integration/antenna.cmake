@@ -1,4 +1,4 @@
-# The antenna plant's models (SPEC section 4): the satellite's geometry against
+# The antenna plant's models (thesis section 4.3): the satellite's geometry against
 # an independent numpy computation. The file goes under
 # ${PROJECT_BINARY_DIR}/tests/antenna, where test_antenna_satellite reads it.
 set(antenna_out ${PROJECT_BINARY_DIR}/tests/antenna)

@@ -3,8 +3,8 @@
 reference controller, then the same through `cadmus grade`, one-axis mode and
 a 10 ms sampling period.
 
-Bounds, and why: the signal is 10 exp(-(e_az^2 + e_el^2) / 0.04^2) V (SPEC
-section 4), so a mean above 9.5 V needs the pointing error well inside 0.04 rad
+Bounds, and why: the signal is 10 exp(-(e_az^2 + e_el^2) / 0.04^2) V (thesis
+eq. 4.3), so a mean above 9.5 V needs the pointing error well inside 0.04 rad
 for nearly the whole pass; the reference controller's figures at 5 ms are
 9.97 V mean, 0.998 of the steps above 5 V (the first second, slewing from east
 onto the rising satellite, is below). Torques are within the 30 N m limit by

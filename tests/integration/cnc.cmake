@@ -1,4 +1,4 @@
-# The 3-axis CNC scenario (scenarios/cnc, SPEC section 6): the sample part under
+# The 3-axis CNC scenario (scenarios/cnc, thesis chapter 6): the sample part under
 # the heavy load with backlash, run over a real pty in lockstep with
 # cadmus_cnc_axis_controller, then checked by an independent Python reading of
 # the G-code path and against the reference figures of the README's table.

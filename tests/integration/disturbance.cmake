@@ -1,4 +1,4 @@
-# Disturbance sources (SPEC sections 6 and 8): checks against numpy.
+# Disturbance sources (thesis sections 6.2.2 and 6.3.1): checks against numpy.
 # Outputs go under ${PROJECT_BINARY_DIR}/tests/disturbance; the unit test
 # binaries find them there through CADMUS_BINARY_DIR.
 set(disturbance_out ${PROJECT_BINARY_DIR}/tests/disturbance)

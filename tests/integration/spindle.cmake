@@ -1,4 +1,4 @@
-# The spindle scenario (SPEC section 5, scenarios/spindle/README.md): each controller's
+# The spindle scenario (thesis chapter 5, scenarios/spindle/README.md): each controller's
 # scenario run over a pty in lockstep through the PWM and encoder emulators, then the
 # recordings checked against independently recomputed loops and the table's claims.
 set(spindle_out ${PROJECT_BINARY_DIR}/tests/spindle-controllers)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The antenna plant's reference angles, as a run records them, against the
-independent numpy geometry of antenna_satellite.py (SPEC section 4, listing
+independent numpy geometry of antenna_satellite.py (thesis listing
 B.5): the satellite azimuth psi_ref and elevation theta_ref of a whole pass,
 every 0.5 s, from the plant file as it is (wind at zero strength).
 

@@ -1,4 +1,4 @@
-"""Independent reference for the antenna's two geared axes (SPEC section 4,
+"""Independent reference for the antenna's two geared axes (thesis section 4.3,
 docs/models/antenna.md "One geared axis" and "Elevation end stops"), written
 from those equations:
 
@@ -11,8 +11,8 @@ from those equations:
           below T_c, else it breaks away against T_c sgn(load)
           (karnopp_band.py)
     once per sampling period, from the state at its start: a shaft in its band
-    with its load below T_c has its speed set to zero (SPEC: "decided from the
-    state at the start of the step").
+    with its load below T_c has its speed set to zero (listing B.3 decides
+    this from the state at the start of the step).
 
 The wind is run at zero strength (no torque): this checks the mechanics.
 States per axis: motor angle, motor speed, antenna angle, antenna speed.
@@ -35,7 +35,7 @@ ATOL = 1e-13                  # rad and rad/s: far below every error compared
 # to 1e-9 where without it a grazed flank could be missed by one of them.
 MAX_STEP = 5e-5
 
-# SPEC section 4's table: (total inertia, b2, T_c1, T_c2).
+# listing B.3's constants: (total inertia, b2, T_c1, T_c2).
 TABLE = {"az": (0.00017, 0.0026, 0.1, 36.0), "el": (0.00015, 0.003, 0.1, 18.0)}
 
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Independent geometry of the antenna's satellite pass (SPEC section 4, listing
+"""Independent geometry of the antenna's satellite pass (thesis listing
 B.5), for test_antenna_satellite (SatelliteAgainstNumpy).
 
 usage: antenna_satellite.py OUT_FILE

@@ -1,4 +1,4 @@
-"""Independent reference for the CNC feed axes (SPEC section 6, thesis eqs.
+"""Independent reference for the CNC feed axes (thesis eqs.
 6.1-6.18, Table 6.1; scenarios/cnc/README.md, docs/models/friction.md,
 motors.md and disturbances.md), written from those equations, for the four
 plant files of scenarios/cnc/:

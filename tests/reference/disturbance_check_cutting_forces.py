@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent check of the cutting-force files `cadmus cutting-forces` wrote.
 
-Recomputes thesis eqs. 6.15-6.17 (SPEC section 6) with numpy from the generator
+Recomputes thesis eqs. 6.15-6.17 (thesis chapter 6) with numpy from the generator
 script's settings, scales all three axes by one factor so that the peak
 resultant over the record is F_max, and asserts that each file holds those
 values to float32 rounding and that the files' own peak resultant is F_max.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Independent reference for the spindle drive (SPEC section 5): scipy's
+"""Independent reference for the spindle drive (thesis chapter 5): scipy's
 DOP853 (rtol 1e-10) integrates J w' = T_m - T_d - b w, theta' = w over each
 1 ms sample with the motor torque held, as the sampled plant holds it; T_m is
 the envelope-A limit of the command (35 N m to 1500 rpm, constant power to

@@ -1,5 +1,5 @@
 // ZOH and Tustin against facts that need no library: the thesis's printed
-// spindle coefficients (SPEC section 3) and closed-form sampled responses.
+// spindle coefficients (thesis eqs. 5.1-5.2, departure D16 in docs/sources.md) and closed-form sampled responses.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,12 +22,12 @@ double round_significant(double x, int n) {
   return std::round(x * scale) / scale;
 }
 
-// Spindle: J = 0.07 kg m^2, b = 0.008 N m s/rad, T = 1 ms (SPEC section 3).
+// Spindle: J = 0.07 kg m^2, b = 0.008 N m s/rad, T = 1 ms (thesis section 5.2.1).
 TEST(ZohSpindle, SpeedTransferFunctionMatchesEveryPrintedDigit) {
   const auto g = zoh(TransferFunction::continuous({1.0}, {0.07, 0.008}), 1e-3);
   ASSERT_EQ(g.order(), 1u);
   EXPECT_EQ(g.numerator()[0], 0.0);
-  // Thesis eq. 5.1: 0.01428 / (z - 0.9999); SPEC's exact 0.0142849 / (z - 0.9998857).
+  // Thesis eq. 5.1: 0.01428 / (z - 0.9999); exact ZOH 0.0142849 / (z - 0.9998857).
   EXPECT_DOUBLE_EQ(round_significant(g.numerator()[1], 4), 0.01428);
   EXPECT_DOUBLE_EQ(round_significant(-g.denominator()[1], 4), 0.9999);
   EXPECT_DOUBLE_EQ(round_significant(g.numerator()[1], 6), 0.0142849);

@@ -1,5 +1,5 @@
 /* The controller cycle over a link: lockstep loops that read sensors, call the control
- * law and write commands over Protoc16 or UDP (docs/firmware.md "Cycle"; SPEC section 7). */
+ * law and write commands over Protoc16 or UDP (docs/firmware.md "Cycle"; thesis section 4.3.5). */
 #ifndef CADMUS_FW_CTL_RUN_H
 #define CADMUS_FW_CTL_RUN_H
 

@@ -1,5 +1,5 @@
 /* Register value encodings: engineering value <-> raw 16-bit register contents.
- * Implements the encodings table of docs/protocols.md (SPEC section 7, listing B.11's torques). */
+ * Implements the encodings table of docs/protocols.md (listing B.11's torques). */
 #ifndef CADMUS_FW_ENCODING_H
 #define CADMUS_FW_ENCODING_H
 

@@ -1,5 +1,5 @@
 /* The hardware abstraction a board implements: one byte in and out for a serial line,
- * one datagram in and out for UDP. The transports of docs/protocols.md (SPEC section 7). */
+ * one datagram in and out for UDP. The transports of docs/protocols.md (thesis section 4.3.5). */
 #ifndef CADMUS_FW_HAL_H
 #define CADMUS_FW_HAL_H
 

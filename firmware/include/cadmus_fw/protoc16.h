@@ -1,5 +1,5 @@
 /* Protoc16 client: read and write one 16-bit register over a serial line.
- * The thesis's listing B.8 byte for byte (SPEC section 7, docs/protocols.md "Protoc16"). */
+ * The thesis's listing B.8 byte for byte (thesis section 4.3.5, docs/protocols.md "Protoc16"). */
 #ifndef CADMUS_FW_PROTOC16_H
 #define CADMUS_FW_PROTOC16_H
 

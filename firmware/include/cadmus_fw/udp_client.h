@@ -1,5 +1,5 @@
 /* The UDP exchange: send one request, wait for its reply, resend with the same sequence
- * number on a timeout. Implements the retry rule of docs/protocols.md (SPEC section 7). */
+ * number on a timeout. Implements the retry rule of docs/protocols.md "UDP framing". */
 #ifndef CADMUS_FW_UDP_CLIENT_H
 #define CADMUS_FW_UDP_CLIENT_H
 

@@ -1,4 +1,4 @@
-// The spindle's speed measurement (SPEC section 5, thesis 5.2.1): an encoder emulator
+// The spindle's speed measurement (thesis section 5.2.1): an encoder emulator
 // on the shaft angle, a quadrature counter on its A/B lines, and the counter's change
 // over each sampling period.
 #pragma once

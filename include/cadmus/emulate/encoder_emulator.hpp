@@ -1,5 +1,5 @@
 // Incremental quadrature encoder emulator, revised so that no count is ever lost
-// (SPEC section 7 "Incremental encoder emulator", thesis 5.2.3.1, 6.5, B.10, B.19).
+// (thesis sections 5.2.3.1 and 6.5, listings B.10, B.19).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The counter inside a PWM receiver: clock ticks spent high since a restart
-// (SPEC section 7 "PWM receiver", thesis 5.2.3.2, Fig. 5.10).
+// (thesis section 5.2.3.2, Fig. 5.10).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Input signaller: a step is due once every command receiver in use has received
-// a new command since the last step (SPEC sections 6.3.3 and 7, thesis B.23).
+// a new command since the last step (thesis section 6.3.3, listing B.23).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The 10-bit PWM value the spindle scenario exchanges with the controller:
-// 0..1023 for duty 0..100 % (SPEC section 5, thesis 5.2.2).
+// 0..1023 for duty 0..100 % (thesis section 5.2.2).
 #pragma once
 
 #include <cmath>

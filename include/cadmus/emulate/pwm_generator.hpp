@@ -1,5 +1,5 @@
 // PWM transmitter: the edges of one fixed period for a requested high time, as a
-// controller's PWM output makes them (SPEC section 7, thesis 5.2.3.2).
+// controller's PWM output makes them (thesis section 5.2.3.2).
 #pragma once
 
 #include <array>

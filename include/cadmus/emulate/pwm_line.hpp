@@ -1,5 +1,5 @@
 // One PWM line carrying a 10-bit value: a generator at one end, a free-running receiver
-// at the other, on one clock (SPEC sections 5 and 7, thesis 5.2.1 and 5.2.3.2).
+// at the other, on one clock (thesis sections 5.2.1 and 5.2.3.2).
 #pragma once
 
 #include <cstdint>

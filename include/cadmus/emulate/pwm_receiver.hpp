@@ -1,5 +1,5 @@
 // Free-running PWM receiver: counts ticks high, latches the count at the end of
-// every fixed period and restarts (SPEC section 7 "PWM receiver", thesis 5.2.3.2, B.9).
+// every fixed period and restarts (thesis section 5.2.3.2, listing B.9).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Quadrature counter: turns A/B level changes back into a signed count, as the
-// controller's encoder interface does (SPEC section 7, thesis 5.2.3.1, Fig. 5.6-5.7).
+// controller's encoder interface does (thesis section 5.2.3.1, Fig. 5.6-5.7).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The two quadrature channels of an incremental encoder as a function of its
-// edge count (SPEC section 7, thesis 5.2.3.1): A = c0 xor c1, B = c1.
+// edge count (thesis section 5.2.3.1): A = c0 xor c1, B = c1.
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // Synchronised PWM receiver for non-real-time runs: a sync edge opens a window of
-// one PWM period whose end latches the count and triggers the step (SPEC 7, thesis 5.2.3.2).
+// one PWM period whose end latches the count and triggers the step (thesis section 5.2.3.2).
 #pragma once
 
 #include <cstdint>

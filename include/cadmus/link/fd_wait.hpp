@@ -1,5 +1,5 @@
 // Bounded waiting on a file descriptor against a monotonic deadline: the only clock the link
-// reads, for its own timeouts (SPEC section 10: simulated time never comes from here).
+// reads, for its own timeouts (thesis section 1.3: simulated time never comes from here).
 #pragma once
 
 #include <chrono>

@@ -1,5 +1,5 @@
 // One controller link (a transport speaking a protocol) as the executive thread sees it:
-// polled for input, told when a step is done and when the run ends (SPEC sections 7 and 10).
+// polled for input, told when a step is done and when the run ends (thesis sections 1.3 and 4.3.3).
 #pragma once
 
 #include <chrono>

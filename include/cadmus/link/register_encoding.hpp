@@ -1,5 +1,5 @@
 // The five register encodings between raw bits and engineering values (docs/protocols.md,
-// "Registers"; SPEC section 6: the thesis's torques are (raw - 512) x 0.0625 N m).
+// "Registers"; listing B.11: the thesis's torques are (raw - 512) x 0.0625 N m).
 #pragma once
 
 #include <cstdint>

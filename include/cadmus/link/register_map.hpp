@@ -1,5 +1,5 @@
 // The controller's view of the plant: 26 sixteen-bit registers, each a command the controller
-// writes or a sensor it reads, with an encoding (SPEC section 7; docs/protocols.md "Registers").
+// writes or a sensor it reads, with an encoding (thesis section 4.3.5; docs/protocols.md "Registers").
 #pragma once
 
 #include <array>
@@ -132,7 +132,7 @@ class RegisterMap {
   // By spec id, built with the map so that nothing allocates per step.
   std::array<std::optional<emulate::PwmLine>, register_count> pwm_lines_{};
   std::array<std::optional<emulate::EncoderDifference>, register_count> encoders_{};
-  // The lockstep trigger: the input signaller of SPEC section 7 over the command registers.
+  // The lockstep trigger: the input signaller of thesis section 6.3.3 over the command registers.
   std::optional<emulate::InputSignaller> signaller_;
   std::uint32_t ever_written_mask_ = 0;
   Counters counters_;

@@ -1,5 +1,5 @@
 // Protoc16 over a serial line (RS-232, a USB-serial adapter or a pty), the thesis's controller
-// link (SPEC sections 4 and 7; docs/protocols.md "Protoc16 over a serial line").
+// link (thesis section 4.3.5; docs/protocols.md "Protoc16 over a serial line").
 #pragma once
 
 #include <termios.h>

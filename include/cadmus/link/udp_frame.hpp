@@ -1,5 +1,5 @@
 // Cadmus's UDP framing of register exchanges: the request a controller sends and the reply it
-// gets, byte for byte (docs/protocols.md "UDP framing"; SPEC section 7).
+// gets, byte for byte (docs/protocols.md "UDP framing", the project's own).
 #pragma once
 
 #include <cstddef>

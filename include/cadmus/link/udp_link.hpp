@@ -1,5 +1,5 @@
 // Register exchanges over UDP with Cadmus's framing: one request datagram, one reply, held
-// across the lockstep step it triggers (docs/protocols.md "UDP framing"; SPEC section 7).
+// across the lockstep step it triggers (docs/protocols.md "UDP framing", the project's own).
 #pragma once
 
 #include <netinet/in.h>

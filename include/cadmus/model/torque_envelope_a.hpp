@@ -1,6 +1,6 @@
 // Motor under direct torque control, envelope A (thesis eq. 3.22): the rated
 // torque up to the rated speed, constant power T_r w_r / |w| up to the peak
-// speed, nothing beyond. With saturation per SPEC's corrected eq. 3.23.
+// speed, nothing beyond. With saturation per eq. 3.23 as corrected (departure D6 in docs/sources.md).
 #pragma once
 
 #include <cmath>
@@ -39,7 +39,7 @@ class TorqueEnvelopeA {
     return 0.0;
   }
 
-  // The command limited to the envelope, symmetric in sign (eq. 3.23 as SPEC corrects it).
+  // The command limited to the envelope, symmetric in sign (eq. 3.23, departure D6).
   [[nodiscard]] double output_torque_nm(double command_nm, double speed_rad_s) const noexcept {
     return saturate_torque_nm(command_nm, max_torque_nm(speed_rad_s));
   }

@@ -1,4 +1,4 @@
-// Servo motor under torque control, envelope B (thesis eq. 6.14 as SPEC states it):
+// Servo motor under torque control, envelope B (thesis eq. 6.14, departure D20):
 // T_max = T_r + m_T |w| below the rated speed, P_r / |w| above, P_r = (T_r + m_T w_r) w_r.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Torque modulator output (thesis eq. 3.23 as SPEC corrects it): the command passes
+// Torque modulator output (thesis eq. 3.23, departure D6): the command passes
 // unless |T*| >= T_max, then sgn(T*) T_max. Shared by envelopes A and B.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Which recorded columns a recording or an export keeps (SPEC section 9:
+// Which recorded columns a recording or an export keeps (thesis sections 4.3.3 and 6.3.1:
 // recording with a choice of variables), chosen by name.
 #pragma once
 

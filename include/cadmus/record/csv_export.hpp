@@ -1,4 +1,4 @@
-// A log exported as CSV for spreadsheets and scripts (SPEC section 9: choice
+// A log exported as CSV for spreadsheets and scripts (thesis sections 4.3.3 and 6.3.1: choice
 // of variables, delimiter and decimal separator; docs/recording.md).
 #pragma once
 

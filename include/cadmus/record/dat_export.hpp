@@ -1,5 +1,5 @@
-// A log exported as the thesis's raw float32 files, one per variable (SPEC
-// section 6: little-endian, no header, 4 bytes a sample; docs/recording.md).
+// A log exported as the thesis's raw float32 files, one per variable (thesis
+// section 6.2.2, listing B.24: little-endian, no header, 4 bytes a sample; docs/recording.md).
 #pragma once
 
 #include <filesystem>

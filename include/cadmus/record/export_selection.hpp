@@ -1,4 +1,4 @@
-// What an export takes from a log (SPEC section 9: a choice of variables,
+// What an export takes from a log (thesis sections 4.3.3 and 6.3.1: a choice of variables,
 // for other tools): some or all recorded columns, every N-th record.
 #pragma once
 

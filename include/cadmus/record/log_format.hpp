@@ -1,5 +1,5 @@
 // The recording's binary log format, version 1 (docs/recording.md, byte by
-// byte; DESIGN.md "recorder thread: append-only log"): a checksummed header
+// byte; docs/architecture.md "The executive": append-only): a checksummed header
 // with the layout, then checksummed chunks of records and events, then an end
 // marker. All integers and doubles are little-endian.
 #pragma once

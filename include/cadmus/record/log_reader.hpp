@@ -1,4 +1,4 @@
-// Reads a binary log back (SPEC section 9, recording for other tools;
+// Reads a binary log back (thesis sections 4.3.3 and 6.3.1, recording for other tools;
 // docs/recording.md): validates the header, then every chunk in turn, and
 // stops at the first one that is truncated or fails its checksum, which is
 // what a run killed mid-write leaves behind.

@@ -1,5 +1,5 @@
-// The recording thread for the binary log (DESIGN.md "The loop"; SPEC section
-// 9, recording with selectable variables): the executive pushes records and
+// The recording thread for the binary log (docs/architecture.md "The executive";
+// thesis section 4.3.3, recording with selectable variables): the executive pushes records and
 // events into lock-free queues and never waits; a writer thread appends
 // checksummed chunks and syncs them to disk at a bounded interval, so a run
 // killed outright leaves a log readable up to its last written chunk.

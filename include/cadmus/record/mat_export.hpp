@@ -1,5 +1,5 @@
-// A log exported as a MATLAB/Octave MAT file through libmatio (SPEC section
-// 9, recording for other tools; docs/recording.md "MAT").
+// A log exported as a MATLAB/Octave MAT file through libmatio (thesis
+// section 4.3.3, recording for other tools; docs/recording.md "MAT").
 #pragma once
 
 #include <filesystem>

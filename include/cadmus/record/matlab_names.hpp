@@ -1,5 +1,5 @@
-// Recorded column names turned into valid MATLAB/Octave variable names (SPEC
-// section 9, recording for other tools), used for the MAT export's variables
+// Recorded column names turned into valid MATLAB/Octave variable names (thesis
+// section 4.3.3, recording for other tools), used for the MAT export's variables
 // and the .dat export's file names (docs/recording.md).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Where the executive's telemetry goes (DESIGN.md "The loop"): a recording
+// Where the executive's telemetry goes (docs/architecture.md "The executive"): a recording
 // thread, the monitor's stream. The executive pushes one record per recorded
 // step and one event record per applied event or command; a sink never blocks
 // it, and counts what it had to drop.

@@ -1,4 +1,4 @@
-// The spindle's register path (SPEC section 5): a 10-bit duty through the PWM generator
+// The spindle's register path (thesis chapter 5): a 10-bit duty through the PWM generator
 // and receiver to a torque, and a shaft angle through the encoder emulator and the
 // quadrature counter to a count difference per period, coded as a 10-bit duty.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The antenna plant scenarios/antenna/antenna.yaml (SPEC section 4), built through
+// The antenna plant scenarios/antenna/antenna.yaml (thesis section 4.3), built through
 // the plant compiler and run offline: stiction holds it exactly, the gear turns
 // the antenna 30 times slower than the motor, the elevation stop pushes back, and
 // one-axis mode puts the free axis on the satellite.

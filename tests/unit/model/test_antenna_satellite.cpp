@@ -1,4 +1,4 @@
-// The satellite pass the antenna tracks (SPEC section 4, listing B.5): it rises at
+// The satellite pass the antenna tracks (thesis listing B.5): it rises at
 // t = 0, culminates and sets, and matches an independent numpy computation.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Received signal strength (SPEC section 4, eq. 4.3) and the azimuth wrap.
+// Received signal strength (thesis eq. 4.3) and the azimuth wrap.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -16,7 +16,7 @@ using cadmus::model::antenna::AxisLoads;
 using cadmus::model::antenna::AxisTable;
 using cadmus::model::antenna::GearedAxis;
 
-// SPEC section 4's azimuth column: total inertia, b2, T_c1, T_c2.
+// Listing B.3's azimuth constants: total inertia, b2, T_c1, T_c2.
 AxisTable azimuth() {
   return {.total_inertia_kg_m2 = 0.00017, .antenna_viscous_nm_s_per_rad = 0.0026,
           .motor_coulomb_nm = 0.1, .antenna_coulomb_nm = 36.0};

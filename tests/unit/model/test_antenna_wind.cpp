@@ -1,4 +1,4 @@
-// Wind on the antenna dish (SPEC section 4, eqs. 4.4-4.13, listing B.4): drag
+// Wind on the antenna dish (thesis eqs. 4.4-4.13, listing B.4): drag
 // coefficient and area by wind angle, the torques' axes and signs, and the seeded
 // gusting wind.
 #include <gtest/gtest.h>

@@ -104,7 +104,7 @@ TEST(DeadZoneContact, RefusesNegativeOrNanParametersByName) {
   EXPECT_NO_THROW(DeadZone("x", 0.0, 0.0, 0.0));
 }
 
-// Antenna-like mesh (SPEC section 4): pinion 5 mm, wheel 150 mm.
+// Antenna-like mesh (listing B.3): pinion 5 mm, wheel 150 mm.
 constexpr double r1_m = 0.005;
 constexpr double r2_m = 0.150;
 
@@ -235,7 +235,7 @@ TEST(GearBacklash, ContactDampingMakesTheImpactInelastic) {
 }
 
 TEST(GearBacklash, PlayAndStiffnessGivenAtTheInputShaft) {
-  // SPEC section 4: 70 urad of play and 10 N m/rad, both at the motor shaft.
+  // Listing B.3: 70 urad of play and 10 N m/rad, both at the motor shaft.
   const auto mesh = GearBacklash::from_input_shaft(r1_m, r2_m, 70e-6, 10.0);
   EXPECT_DOUBLE_EQ(mesh.contact().backlash_m(), r1_m * 70e-6);
   const double theta1 = 35e-6 + 1e-4;  // 100 urad past the half-play, wheel held at 0

@@ -1,4 +1,4 @@
-// Ball screw (eqs. 3.13-3.16, SPEC's d = x_s - x) and the rigid-axis reduction
+// Ball screw (eqs. 3.13-3.16, departure D4: d = x_s - x) and the rigid-axis reduction
 // (eqs. 6.5-6.7) against Table 6.1.
 #include <gtest/gtest.h>
 

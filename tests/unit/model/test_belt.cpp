@@ -1,4 +1,4 @@
-// Belt drive (eqs. 3.17-3.21): rigid ratios (SPEC's corrected T2/T1 = r2/r1) and the
+// Belt drive (eqs. 3.17-3.21): rigid ratios (T2/T1 = r2/r1, departure D5) and the
 // elastic creep-theory belt integrated with RK4.
 #include <gtest/gtest.h>
 

@@ -55,7 +55,7 @@ TEST(CsvColumn, WithoutHeaderEveryLineIsData) {
 }
 
 TEST(CsvColumn, DecimalCommaWithSemicolons) {
-  // What a spreadsheet in a decimal-comma locale writes (SPEC section 9's options).
+  // What a spreadsheet in a decimal-comma locale writes (thesis section 4.3.3's options).
   const auto path = write_text("\"t\";\"F\"\r\n0;1,25\r\n\r\n0,001;-2,5\r\n");
   EXPECT_EQ(read_csv_column(path, std::string("F"), {.delimiter = ';', .decimal_separator = ','}),
             (Values{1.25, -2.5}));

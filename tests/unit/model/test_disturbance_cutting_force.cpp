@@ -101,7 +101,7 @@ TEST(CuttingForceRecord, PeakResultantIsFmaxForEveryLoad) {
 }
 
 TEST(CuttingForceRecord, AllThreeAxesShareOneScale) {
-  // The thesis's script rescaled x only (SPEC's Fix): here each axis is its
+  // The thesis's script rescaled x only (departure D21): here each axis is its
   // unscaled form times the same factor.
   const CuttingForceSettings s;
   const auto r = generate_cutting_forces(s, 1.0, h);

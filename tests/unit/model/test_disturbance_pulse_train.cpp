@@ -17,7 +17,7 @@ using cadmus::model::PulseTrainSpec;
 constexpr double h = 1e-3;
 
 TEST(PulseTrain, SpindleCuttingPulsesStartAtEightSeconds) {
-  // SPEC section 5: pulses of up to 10 N m switched on at t = 8 s. Here a
+  // thesis chapter 5: pulses of up to 10 N m switched on at t = 8 s. Here a
   // 0.25 s period at 40 % duty: on for steps [8000, 8100), off for [8100, 8250).
   PulseTrain p({.amplitude = 10.0, .period_s = 0.25, .duty = 0.4, .start_s = 8.0}, h);
   EXPECT_EQ(p.sample(0), 0.0);

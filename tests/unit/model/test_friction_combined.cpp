@@ -1,6 +1,6 @@
 // The combined law of eq. 3.28 with Karnopp's zero-velocity band, driven the way a
 // plant uses it: hold_if_stuck in the pre-solve, evaluate + body_rates in the RK4
-// derivative. The x table of the CNC (130 kg, 200 N dry friction, SPEC section 6).
+// derivative. The x table of the CNC (130 kg, 200 N dry friction, thesis chapter 6).
 #include <gtest/gtest.h>
 
 #include <array>

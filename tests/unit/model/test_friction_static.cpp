@@ -16,7 +16,7 @@ using cadmus::model::CoulombFriction;
 using cadmus::model::Stiction;
 using cadmus::model::ViscousFriction;
 
-// CNC guideways (SPEC section 6, Table 6.1): 200 N dry friction on every axis.
+// CNC guideways (thesis chapter 6, Table 6.1): 200 N dry friction on every axis.
 constexpr double guideway_friction_n = 200.0;
 constexpr double x_table_mass_kg = 130.0;
 
@@ -55,7 +55,7 @@ TEST(CoulombFriction, SlidingTableDeceleratesAtFrictionOverMass) {
 }
 
 TEST(ViscousFriction, LinearByDefaultAndOdd) {
-  const ViscousFriction f(0.008);  // the spindle's b_eq, N m s/rad (SPEC section 5)
+  const ViscousFriction f(0.008);  // the spindle's b_eq, N m s/rad (thesis chapter 5)
   EXPECT_DOUBLE_EQ(f.force_n(100.0), 0.8);
   EXPECT_DOUBLE_EQ(f.force_n(-100.0), -0.8);
   EXPECT_EQ(f.force_n(0.0), 0.0);

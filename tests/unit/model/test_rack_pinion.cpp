@@ -1,4 +1,4 @@
-// Rack and pinion (eqs. 3.8-3.12, with SPEC's F = T/r) with and without backlash.
+// Rack and pinion (eqs. 3.8-3.12, with F = T/r, departure D3) with and without backlash.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -13,7 +13,7 @@ constexpr double rpm = 2.0 * std::numbers::pi / 60.0;  // rpm -> rad/s
 
 TEST(TorqueEnvelopeA, SpindleMotorIsAbout5point5Kilowatts) {
   const TorqueEnvelopeA m(35.0, 1500 * rpm, 8000 * rpm);
-  EXPECT_NEAR(m.rated_power_w(), 5497.8, 0.1);  // SPEC section 5: about 5.5 kW
+  EXPECT_NEAR(m.rated_power_w(), 5497.8, 0.1);  // thesis chapter 5: about 5.5 kW
   EXPECT_DOUBLE_EQ(m.max_torque_nm(1500 * rpm), 35.0);
   EXPECT_DOUBLE_EQ(m.max_torque_nm(3000 * rpm), 17.5);
   EXPECT_DOUBLE_EQ(m.max_torque_nm(-3000 * rpm), 17.5);

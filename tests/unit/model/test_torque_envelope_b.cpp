@@ -1,4 +1,4 @@
-// Servo-motor envelope B (eq. 6.14 as SPEC states it) against Table 6.1, and its
+// Servo-motor envelope B (eq. 6.14, departure D20) against Table 6.1, and its
 // symmetric saturation (eq. 3.23 corrected).
 #include <gtest/gtest.h>
 

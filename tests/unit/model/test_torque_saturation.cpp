@@ -38,7 +38,7 @@ TEST(TorqueSaturation, BothEnvelopesApplyTheSameRule) {
 }
 
 TEST(TorqueEnvelopeA, SpindleCornerIs5point5KilowattsAndContinuous) {
-  // SPEC section 5: 35 N m at 1500 rpm, "about 5.5 kW": within 0.05 kW of it.
+  // thesis chapter 5: 35 N m at 1500 rpm, "about 5.5 kW": within 0.05 kW of it.
   const double w_r = 1500 * rpm;
   const TorqueEnvelopeA spindle(35.0, w_r, 8000 * rpm);
   EXPECT_NEAR(spindle.max_torque_nm(w_r) * w_r, 5500.0, 50.0);

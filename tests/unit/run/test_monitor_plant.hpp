@@ -1,5 +1,5 @@
 // A plant's variables and a record layout for the monitor's tests: one of every kind the
-// commands care about (SPEC section 9), without loading a compiled plant.
+// commands care about (thesis sections 4.3.3 and 6.3.1), without loading a compiled plant.
 #pragma once
 
 #include <limits>

@@ -1,5 +1,5 @@
 /* The serial HAL on Linux: a termios device (/dev/ttyUSB0, /dev/ttyACM0) or a pty path,
- * raw 8 data bits, for the Protoc16 client (docs/firmware.md "HAL"; SPEC section 7). */
+ * raw 8 data bits, for the Protoc16 client (docs/firmware.md "HAL"; thesis section 4.3.5). */
 #ifndef CADMUS_FW_LINUX_SERIAL_H
 #define CADMUS_FW_LINUX_SERIAL_H
 

@@ -1,4 +1,4 @@
-// Wind load on the antenna dish (SPEC section 4, thesis eqs. 4.4-4.13): drag of a
+// Wind load on the antenna dish (thesis eqs. 4.4-4.13): drag of a
 // hollow spherical cap by wind angle, and its torques about the two antenna axes.
 #pragma once
 
@@ -47,7 +47,7 @@ class DishWindLoad {
   }
 
   // cos gamma for the dish looking along u and wind travelling along u_w.
-  // Convention (SPEC's Fix of eq. 4.5): gamma = 0 when the wind blows into the
+  // Convention (departure D10 in docs/sources.md, eq. 4.5): gamma = 0 when the wind blows into the
   // concave face, i.e. travels against u, so cos gamma = -u . u_w.
   [[nodiscard]] static double cos_wind_angle(const Direction& u, const Direction& u_w) noexcept {
     return std::clamp(-(u.x * u_w.x + u.y * u_w.y + u.z * u_w.z), -1.0, 1.0);

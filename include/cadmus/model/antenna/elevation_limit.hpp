@@ -1,4 +1,4 @@
-// Elevation end stops (SPEC section 4, listing B.3): the elevation is kept in
+// Elevation end stops (thesis listing B.3): the elevation is kept in
 // [0, pi] by a restoring torque proportional to the overshoot.
 #pragma once
 
@@ -6,7 +6,7 @@
 
 namespace cadmus::model::antenna {
 
-// Elevation kept in [0, pi] (SPEC section 4): a restoring torque of 2500 N m/rad
+// Elevation kept in [0, pi] (listing B.3): a restoring torque of 2500 N m/rad
 // times the overshoot beyond either end, zero inside.
 [[nodiscard]] inline double elevation_limit_torque_nm(
     double theta_rad, double stiffness_nm_per_rad = 2500.0) noexcept {

@@ -1,4 +1,4 @@
-// One antenna axis (SPEC section 4, thesis eqs. 4.1-4.2, listing B.3): motor -> gear
+// One antenna axis (thesis eqs. 4.1-4.2, listing B.3): motor -> gear
 // pair with dead-zone backlash -> antenna, each shaft with friction that sticks at rest.
 #pragma once
 
@@ -13,7 +13,7 @@
 
 namespace cadmus::model::antenna {
 
-// One column of SPEC section 4's table, plus the gear both axes share.
+// One column of listing B.3's constants, plus the gear both axes share.
 struct AxisTable {
   double total_inertia_kg_m2;           // split half to the motor
   double antenna_viscous_nm_s_per_rad;  // b2

@@ -1,4 +1,4 @@
-// The satellite the antenna tracks (SPEC section 4, thesis listing B.5): a circular
+// The satellite the antenna tracks (thesis listing B.5): a circular
 // orbit over a turning Earth, seen from the antenna as azimuth and elevation.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 namespace cadmus::model::antenna {
 
-// Orbit and site, SPEC section 4. node_longitude_rad is the listing's "ascending
+// Orbit and site, listing B.5. node_longitude_rad is the listing's "ascending
 // node at 90 degrees" restated in Earth-fixed terms (docs/models/antenna.md): the
 // listing counts its orbital phase from the orbit's southern apex, 90 degrees
 // before the node, and starts the Earth's turn at -0.01 rad, which puts the node

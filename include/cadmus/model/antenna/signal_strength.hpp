@@ -1,4 +1,4 @@
-// Received signal strength (SPEC section 4, thesis eq. 4.3): a narrow Gaussian peak
+// Received signal strength (thesis eq. 4.3): a narrow Gaussian peak
 // of 10 V when the antenna points at the satellite, with the azimuth error wrapped.
 #pragma once
 

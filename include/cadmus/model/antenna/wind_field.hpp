@@ -1,4 +1,4 @@
-// Gusting wind at the antenna site (SPEC section 4, thesis listing B.4): new random
+// Gusting wind at the antenna site (thesis listing B.4): new random
 // targets for yaw, pitch and speed at random intervals, approached gradually.
 #pragma once
 

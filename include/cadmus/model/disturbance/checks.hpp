@@ -1,4 +1,4 @@
-// Shared parameter checks of the disturbance sources (SPEC sections 6 and 8):
+// Shared parameter checks of the disturbance sources (thesis sections 6.2.2 and 6.3.1):
 // each refusal names the source, the parameter and the bad value.
 #pragma once
 

@@ -1,5 +1,5 @@
-// Counter-based pseudo-random numbers for the random disturbance sources (SPEC
-// section 8): the draw for step k is a pure hash of (seed, stream, k).
+// Counter-based pseudo-random numbers for the random disturbance sources (thesis
+// section 6.3.1): the draw for step k is a pure hash of (seed, stream, k).
 #pragma once
 
 #include <cstdint>

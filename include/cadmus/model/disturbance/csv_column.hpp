@@ -1,4 +1,4 @@
-// A disturbance read from one column of a delimited text file (SPEC section 8,
+// A disturbance read from one column of a delimited text file (thesis section 6.3.1,
 // "a pre-recorded file"; section 9's recordings use a chosen delimiter and decimal sign).
 #pragma once
 

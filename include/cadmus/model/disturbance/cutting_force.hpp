@@ -1,4 +1,4 @@
-// The milling cutting-force form of thesis eqs. 6.15-6.17 (SPEC section 6):
+// The milling cutting-force form of thesis eqs. 6.15-6.17 (thesis chapter 6):
 // F*(t) = F_max (c1 + c2 (sin(N_c w t) + 1)/2 + c3 (sin(w t + phi) + 1)/2).
 #pragma once
 

@@ -1,5 +1,5 @@
 // The three-axis cutting-force record of the thesis's generator (listing B.24,
-// eqs. 6.15-6.17, SPEC section 6), with its two Fixes: all axes scaled, each kept apart.
+// eqs. 6.15-6.17), with departures D21-D22 of docs/sources.md: all axes scaled, each kept apart.
 #pragma once
 
 #include <cstdint>

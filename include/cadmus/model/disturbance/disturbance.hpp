@@ -1,5 +1,5 @@
-// Every disturbance source and the cutting-force model in one include (SPEC
-// sections 6 and 8; thesis eqs. 6.15-6.18 and section 6.3.1).
+// Every disturbance source and the cutting-force model in one include (thesis
+// eqs. 6.15-6.18 and section 6.3.1).
 #pragma once
 
 #include "cadmus/model/disturbance/csv_column.hpp"

@@ -1,4 +1,4 @@
-// The one interface every disturbance source offers (SPEC section 8): a value
+// The one interface every disturbance source offers (thesis section 6.3.1): a value
 // sampled once per solver step by the step index k, at simulated time k h.
 #pragma once
 
@@ -9,7 +9,7 @@
 namespace cadmus::model {
 
 // A plant's executive asks each source for sample(k) once per step and holds
-// the value over the step (zero-order hold, SPEC section 3). Time is always
+// the value over the step (zero-order hold, thesis section 3.4). Time is always
 // k * step_s(), never an accumulated sum. The sources in this folder are pure
 // functions of k: repeated or out-of-order calls with the same k give the same
 // value, so an executive that re-samples a step (a retry, a monitor) is safe.

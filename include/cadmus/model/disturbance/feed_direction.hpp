@@ -1,4 +1,4 @@
-// The direction rule of thesis eq. 6.18 (SPEC section 6): the cutting force
+// The direction rule of thesis eq. 6.18 (thesis chapter 6): the cutting force
 // opposes the feed, and acts only while the axis moves the way its reference does.
 #pragma once
 

@@ -1,5 +1,5 @@
 // A disturbance given as any function of simulated time, d = f(t) with
-// t = k h (SPEC section 8: "a function evaluated at run time").
+// t = k h (thesis section 6.3.1: "a function evaluated at run time").
 #pragma once
 
 #include <concepts>

@@ -1,5 +1,5 @@
 // The standard normal distribution's CDF and quantile, used to draw normal and
-// truncated-normal disturbances by inversion (SPEC section 8).
+// truncated-normal disturbances by inversion (thesis section 6.3.1).
 #pragma once
 
 namespace cadmus::model {

@@ -1,5 +1,5 @@
 // A train of rectangular pulses switched on at a start time: the spindle's
-// intermittent cutting torque of SPEC section 5 (thesis Fig. 5.4) and the like.
+// intermittent cutting torque of thesis chapter 5 (thesis Fig. 5.4) and the like.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Pseudo-random disturbances (SPEC section 8: "a pseudo-random generator with
+// Pseudo-random disturbances (thesis section 6.3.1: "a pseudo-random generator with
 // mean, minimum, maximum and distribution"): uniform, normal, truncated normal.
 #pragma once
 

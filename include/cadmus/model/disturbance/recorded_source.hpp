@@ -1,4 +1,4 @@
-// A pre-recorded disturbance (SPEC sections 6 and 8, listing B.17's behaviour):
+// A pre-recorded disturbance (thesis sections 6.2.2 and 6.3.1, listing B.17's behaviour):
 // a window of a stored record played one sample per step, repeated or held.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Shared pieces of the friction models (SPEC section 2, thesis section 3.3):
+// Shared pieces of the friction models (thesis section 3.3):
 // sgn with sgn(0) = 0, and parameter checks whose message names the bad value.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Every friction model of SPEC section 2 (thesis section 3.3, eqs. 3.24-3.42) in one
+// Every friction model of thesis section 3.3 (eqs. 3.24-3.42) in one
 // include: static laws, the Karnopp stick-slip pattern and the dynamic models.
 #pragma once
 

@@ -1,5 +1,5 @@
 // Viscous friction with an exponent, thesis eq. 3.26: F = b |v|^delta sgn(v),
-// delta > 0 (1 is linear; the CNC axes of SPEC section 6 use 2/3).
+// delta > 0 (1 is linear; the CNC axes of thesis chapter 6 use 2/3).
 #pragma once
 
 #include <cmath>

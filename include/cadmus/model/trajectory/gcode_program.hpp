@@ -1,4 +1,4 @@
-// A small G-code subset read into moves (SPEC section 6: the tool path the
+// A small G-code subset read into moves (thesis chapter 6: the tool path the
 // thesis's test loaded; docs/models/trajectory.md gives the subset).
 // Words: G0 rapid, G1 line, G2 clockwise and G3 counter-clockwise arcs in the
 // XY plane with the centre I, J relative to the start, X Y Z end points, F

@@ -1,4 +1,4 @@
-// Ball screw (thesis eqs. 3.13-3.16, SPEC Fix: d = x_s - x) and the backlash-free axis
+// Ball screw (thesis eqs. 3.13-3.16, departure D4: d = x_s - x) and the backlash-free axis
 // reduction J_eq = J + h^2 m/(4 pi^2 eta), T_f,eq = h F_f/(2 pi eta) + T_f (eqs. 6.5-6.7).
 #pragma once
 

@@ -1,5 +1,5 @@
 // Two-pulley belt (thesis eqs. 3.17-3.21): rigid, omega2/omega1 = r1/r2 and T2/T1 = r2/r1
-// (SPEC Fix: the thesis prints r1/r2); elastic, span force f = k (r1 theta1 - r2 theta2).
+// (departure D5: the thesis prints r1/r2); elastic, span force f = k (r1 theta1 - r2 theta2).
 #pragma once
 
 #include <cmath>

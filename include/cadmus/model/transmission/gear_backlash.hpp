@@ -32,7 +32,7 @@ class GearBacklash {
         output_radius_m_(output_radius_m) {}
 
   // The same mesh from play and stiffness measured as angles at the input shaft
-  // (SPEC section 4 gives 70 urad and 10 N m/rad at the motor): D = r1 D_rad,
+  // (listing B.3 gives 70 urad and 10 N m/rad at the motor): D = r1 D_rad,
   // k = k_rot / r1^2, c = c_rot / r1^2, so that for the input shaft alone the
   // torque is -k_rot (theta1 - D_rad/2) past the play.
   [[nodiscard]] static GearBacklash from_input_shaft(double input_radius_m, double output_radius_m,

@@ -1,4 +1,4 @@
-// Rack and pinion (thesis eqs. 3.8-3.12, SPEC Fix: F = T/r, the thesis prints T r):
+// Rack and pinion (thesis eqs. 3.8-3.12, departure D3: F = T/r, the thesis prints T r):
 // x = theta r, v = omega r; with backlash d = r theta - x, F_t by the dead-zone law, T = F_t r.
 #pragma once
 

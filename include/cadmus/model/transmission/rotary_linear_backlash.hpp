@@ -1,5 +1,5 @@
 // A shaft driving a linear body through a dead-zone contact (rack and pinion, eqs.
-// 3.11-3.12; ball screw, eqs. 3.14-3.16 with SPEC's d = x_s - x, as in 6.3-6.4).
+// 3.11-3.12; ball screw, eqs. 3.14-3.16 with d = x_s - x (departure D4), as in 6.3-6.4).
 #pragma once
 
 #include <concepts>

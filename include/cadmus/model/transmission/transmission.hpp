@@ -1,4 +1,4 @@
-// All transmission models of SPEC section 2 (thesis 3.2.1, eqs. 3.1-3.21): gears,
+// All transmission models of thesis section 3.2.1 (eqs. 3.1-3.21): gears,
 // dead-zone backlash, rack and pinion, ball screw, belt.
 #pragma once
 
