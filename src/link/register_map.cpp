@@ -102,7 +102,7 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
       if (s.direction == Direction::command) command_mask_ |= 1u << (s.id + k);
     }
     // Every register starts at the encoding of 0, so an unwritten command is no torque
-    // rather than whatever raw 0 happens to mean (-32 N m for the thesis's encoding).
+    // rather than whatever raw 0 happens to mean (-32 N m for the thesis's encoding, listing B.11).
     store_raw(s, encode(s, 0.0).raw);
     if (s.direction == Direction::command) refresh_command(s);
     if (s.encoding == Encoding::pwm) {

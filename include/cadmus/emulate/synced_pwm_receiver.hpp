@@ -21,7 +21,7 @@ enum class PwmSyncSource {
 // exactly once; a sync exactly at a window's end first closes that window,
 // then opens the next (back-to-back periods). With input_rising_edge, a duty
 // of 0 or 100 % has no rising edge and so never triggers: the reason the
-// thesis asks for a duty strictly inside (0, 100 %) in that mode.
+// thesis asks for a duty strictly inside (0, 100 %) in that mode (section 5.2.3.2).
 // Edges come in non-decreasing tick order; an older one is counted in
 // out_of_order_edges() and ignored.
 class SyncedPwmReceiver {

@@ -11,7 +11,7 @@
 
 namespace cadmus::model {
 
-// The thesis's three scenarios, by the peak resultant force.
+// The thesis's three scenarios (section 6.2.2), by the peak resultant force.
 enum class CuttingLoad { light, medium, heavy };
 
 // 1000, 2500 and 4000 N.
