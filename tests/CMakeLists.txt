@@ -22,6 +22,11 @@ cadmus_test(test_transfer_function unit unit/test_transfer_function.cpp)
 cadmus_test(test_discretise unit unit/test_discretise.cpp)
 cadmus_test(test_difference_equation unit unit/test_difference_equation.cpp)
 
+# No tracked file cites documents outside the repository (docs/sources.md instead).
+add_test(NAME sources_self_contained
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/unit/sources_self_contained.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(sources_self_contained PROPERTIES LABELS unit)
+
 # Plant definitions: these tests reach into the library's internal headers.
 cadmus_test(test_plant_corpus unit unit/plantdef/test_plant_corpus.cpp)
 target_include_directories(test_plant_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -75,3 +80,8 @@ set_tests_properties(discretise_vs_scipy PROPERTIES
 add_test(NAME cli_demo_spindle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_demo_spindle.sh $<TARGET_FILE:cadmus>)
 set_tests_properties(cli_demo_spindle PROPERTIES LABELS integration)
+add_test(NAME cli_version
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_version.sh $<TARGET_FILE:cadmus>
+          ${PROJECT_SOURCE_DIR}/CMakeLists.txt
+          ${PROJECT_SOURCE_DIR}/include/cadmus/plant/plant_abi.h)
+set_tests_properties(cli_version PROPERTIES LABELS integration)
