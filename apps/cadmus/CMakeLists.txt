@@ -8,3 +8,5 @@ target_link_libraries(cadmus PRIVATE cadmus_core cadmus_warnings fmt::fmt CLI11:
 target_include_directories(cadmus PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # The monitor serves the UI that web/ builds into the build tree.
 target_compile_definitions(cadmus PRIVATE CADMUS_WEB_ROOT="${PROJECT_BINARY_DIR}/web/dist")
+# `cadmus --version` prints the project version.
+target_compile_definitions(cadmus PRIVATE CADMUS_VERSION="${PROJECT_VERSION}")
