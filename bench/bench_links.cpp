@@ -1,5 +1,5 @@
 // Lockstep steps per second over UDP loopback and over a pty, each beside a raw ping-pong of the
-// same bytes on the same transport, interleaved over repetitions (thesis section 4.3.5; BENCHMARKS.md
+// same bytes on the same transport, interleaved over repetitions (thesis 4.3.5; BENCHMARKS.md
 // "Links: lockstep steps per second"). A measurement, not a test: it exits 0 whatever the ratios.
 #include <unistd.h>
 

@@ -1,5 +1,5 @@
 // The lockstep side of the link benchmark: a scenario's real executive, plant, register map
-// and link, driven by a controller thread built on the firmware library (thesis sections 4.3.3 and 6.3.3).
+// and link, driven by a controller thread built on the firmware library (thesis 4.3.3, 6.3.3).
 #pragma once
 
 #include <filesystem>

@@ -16,7 +16,8 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"Cadmus: hardware-in-the-loop simulation of the machine a controller drives"};
-  app.set_version_flag("--version", cadmus::app::version_text(), "print the version and the plant ABI");
+  app.set_version_flag("--version", cadmus::app::version_text(),
+                       "print the version and the plant ABI");
   app.footer("Chapter and section numbers are those of the thesis cited in docs/sources.md.");
   app.require_subcommand(1);
 

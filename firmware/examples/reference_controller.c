@@ -1,5 +1,5 @@
 /* A PC stand-in for a user's controller board: PID per axis over Protoc16 (serial or pty)
- * or the UDP framing, in lockstep with Cadmus (docs/firmware.md; thesis sections 4.3.3 and 4.3.5). */
+ * or the UDP framing, in lockstep with Cadmus (docs/firmware.md; thesis 4.3.3, 4.3.5). */
 #define _DEFAULT_SOURCE
 
 #include <errno.h>

@@ -132,7 +132,7 @@ void configure(const SerialSettings& s, int fd, termios& saved) {
 }
 
 // USB-serial adapters hold received bytes up to 16 ms before passing them on, a whole
-// sampling period for the thesis's controllers; ask the driver not to. Best effort: a pty
+// sampling period for thesis 4.3.4's controllers; ask the driver not to. Best effort: a pty
 // or a plain UART has no such setting, and the link works without it.
 void request_low_latency(int fd) noexcept {
   serial_struct serial{};

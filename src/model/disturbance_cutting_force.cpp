@@ -1,5 +1,6 @@
 // The cutting-force form (eqs. 6.15-6.17) and the three-axis record of the
-// thesis's generator with departures D21-D22 of docs/sources.md (cutting_force.hpp, cutting_force_record.hpp).
+// thesis's generator with departures D21-D22 of docs/sources.md (cutting_force.hpp,
+// cutting_force_record.hpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-// Who may use the monitor (thesis sections 4.3.3 and 6.3.1): a loopback bind serves the local user; any
+// Who may use the monitor (thesis section 6.3.1): a loopback bind serves the local user; any
 // other address requires a token with every request, generated when none is given.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The monitor's POST /api/command body: JSON checked against the plant's variables and
-// the scenario's sensor registers, then turned into a run::Command (thesis sections 4.3.3 and 6.3.1).
+// the scenario's sensor registers, then turned into a run::Command (thesis section 6.3.1).
 #pragma once
 
 #include <optional>

@@ -1,4 +1,4 @@
-// The JSON documents of the monitor's API (thesis sections 4.3.3 and 6.3.1): the layout of a run, its live
+// The JSON documents of the monitor's API (thesis section 6.3.1): the layout of a run, its live
 // status, and the stream's frames and events. docs/monitor.md describes every field.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The monitor's record sink: decimates the executive's records to what a browser can draw
-// (thesis sections 4.3.3 and 6.3.1; the host-to-monitor stream of listings B.14-B.15) without blocking it.
+// (thesis section 6.3.1; the host-to-monitor stream of listings B.14-B.15) without blocking it.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-// The monitor's UI files, served from the folder the web build wrote (thesis sections 4.3.3 and 6.3.1);
+// The monitor's UI files, served from the folder the web build wrote (thesis section 6.3.1);
 // when the UI was not built, a plain page that says so and points at the API.
 #pragma once
 

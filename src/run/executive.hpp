@@ -1,8 +1,8 @@
 // The executive: one thread that waits for its trigger (a clock tick, or a
 // complete set of controller commands), then moves commands to plant inputs,
 // samples disturbances, applies due events, steps the plant, publishes sensors
-// and pushes the step's record (thesis sections 1.3 and 4.3.3; docs/architecture.md "The executive"). Nothing in
-// the step allocates, locks or does I/O besides the link's own.
+// and pushes the step's record (thesis sections 1.3 and 4.3.3; docs/architecture.md
+// "The executive"). Nothing in the step allocates, locks or does I/O besides the link's own.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-// The executive's step path must not allocate (docs/architecture.md "The executive"): a run of 11,000
+// The executive's step path must not allocate (docs/architecture.md): a run of 11,000
 // steps makes exactly as many heap allocations as a run of 1,000 of the same
 // scenario, every part of the step in use (link, registers, encoder, sources,
 // events, faults, stop condition, recording). This binary counts every new;

@@ -1,5 +1,5 @@
 // ZOH and Tustin against facts that need no library: the thesis's printed
-// spindle coefficients (thesis eqs. 5.1-5.2, departure D16 in docs/sources.md) and closed-form sampled responses.
+// spindle coefficients (thesis eqs. 5.1-5.2, departure D16) and closed-form sampled responses.
 #include <gtest/gtest.h>
 
 #include <cmath>

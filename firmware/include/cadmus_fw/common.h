@@ -1,5 +1,5 @@
 /* Status codes and register limits shared by the controller-side library and its HAL.
- * Implements the register space of docs/protocols.md (thesis section 4.3.5): 26 registers, 0..25. */
+ * Implements the register space of docs/protocols.md (thesis 4.3.5): 26 registers, 0..25. */
 #ifndef CADMUS_FW_COMMON_H
 #define CADMUS_FW_COMMON_H
 

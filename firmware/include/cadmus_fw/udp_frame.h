@@ -1,5 +1,5 @@
 /* The UDP framing's two datagrams: build an exchange request, decode and validate a reply.
- * Implements docs/protocols.md "UDP framing" (the project's own, not the thesis's), big-endian throughout. */
+ * Implements docs/protocols.md "UDP framing" (the project's own), big-endian throughout. */
 #ifndef CADMUS_FW_UDP_FRAME_H
 #define CADMUS_FW_UDP_FRAME_H
 

@@ -1,5 +1,5 @@
 // The 32-bit command word an encoder emulator core takes once per period
-// (departure D17 in docs/sources.md; thesis listings B.10, B.19): bit 31 direction, 30-16 count, 15-0 delay.
+// (listings B.10, B.19; departure D17, docs/sources.md): bit 31 direction, 30-16 count, 15-0 delay.
 #pragma once
 
 #include <cstdint>

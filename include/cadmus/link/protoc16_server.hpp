@@ -1,4 +1,4 @@
-// The simulator's side of Protoc16, the thesis's register protocol (listing B.8; thesis section 4.3.5;
+// The simulator's side of Protoc16, the thesis's register protocol (listing B.8; thesis 4.3.5;
 // docs/protocols.md), as a byte-driven state machine independent of any transport.
 #pragma once
 

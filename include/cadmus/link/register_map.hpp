@@ -1,5 +1,5 @@
 // The controller's view of the plant: 26 sixteen-bit registers, each a command the controller
-// writes or a sensor it reads, with an encoding (thesis section 4.3.5; docs/protocols.md "Registers").
+// writes or a sensor it reads, with an encoding (thesis 4.3.5; docs/protocols.md "Registers").
 #pragma once
 
 #include <array>

@@ -1,6 +1,6 @@
 // Motor under direct torque control, envelope A (thesis eq. 3.22): the rated
 // torque up to the rated speed, constant power T_r w_r / |w| up to the peak
-// speed, nothing beyond. With saturation per eq. 3.23 as corrected (departure D6 in docs/sources.md).
+// speed, nothing beyond. Saturation per eq. 3.23 with departure D6 (docs/sources.md).
 #pragma once
 
 #include <cmath>

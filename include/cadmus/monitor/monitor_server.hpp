@@ -1,5 +1,5 @@
 // The browser monitor's server inside the cadmus process: UI files, layout, live status,
-// a stream of decimated records and events, and commands to the run (thesis sections 4.3.3 and 6.3.1).
+// a stream of decimated records and events, and commands to the run (thesis section 6.3.1).
 #pragma once
 
 #include <filesystem>

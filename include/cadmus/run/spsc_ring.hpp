@@ -1,7 +1,7 @@
 // A bounded single-producer single-consumer ring of fixed-size records of
 // doubles: how telemetry leaves the executive without a lock or an allocation
-// (docs/architecture.md "The executive"). A full ring refuses the record and counts it; it never blocks
-// the producer and never overwrites what the consumer has not read.
+// (docs/architecture.md "The executive"). A full ring refuses the record and counts
+// it; it never blocks the producer and never overwrites what the consumer has not read.
 #pragma once
 
 #include <atomic>

@@ -39,7 +39,7 @@ class Abm4 {
   // The final "evaluate" of PECE, f(t[n+1], x[n+1]), is taken at the start of
   // the next step rather than the end of this one. It costs the same two
   // evaluations per step, and the slope then sees the inputs and any state
-  // edits the caller made between steps, as the thesis's f[n] = f(t[n], x[n], u[n]) asks.
+  // edits the caller made between steps, as eq. 3.58's f[n] = f(t[n], x[n], u[n]) asks.
   template <System<S> F>
   void do_step(F&& sys, S& x, double t, double h) {
     require_valid_step(h);

@@ -1,7 +1,7 @@
 // Continuous-to-discrete conversion of a transfer function G(s) for sampling
 // time T: Tustin's bilinear substitution s = (2/T)(z - 1)/(z + 1) (thesis eq.
 // 3.63), and the exact zero-order-hold equivalent, which is what the thesis's
-// spindle transfer functions (5.1, 5.2) actually are (thesis section 3.5; departure D16 in docs/sources.md).
+// spindle transfer functions (5.1, 5.2) actually are (departure D16 in docs/sources.md).
 #pragma once
 
 #include "cadmus/solve/transfer_function.hpp"

@@ -122,7 +122,7 @@ TableState push_table(BristleFriction& b, double push_n, int steps, Observer&& o
 
 // Pushed from rest with 0.4 of the bound the table oscillates on the N sigma0 spring
 // between 0 and 2 F / (N sigma0) = 0.8 delta_s without breaking a bond (undamped, as
-// the thesis warns). RK4 keeps the amplitude to (h w)^6 and sampling the peak at steps
+// the thesis warns, 3.3). RK4 keeps the amplitude to (h w)^6 and sampling the peak at steps
 // loses (h w)^2 / 8 = 6e-6 of it: 1e-5 relative is allowed.
 TEST(BristleFriction, TableBelowTheBoundOscillatesOnTheBristleSpring) {
   BristleFriction b(count, sigma0, delta_s, 5);

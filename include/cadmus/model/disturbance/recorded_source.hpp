@@ -15,7 +15,7 @@ namespace cadmus::model {
 
 // What step k gives once k runs past the end of the window.
 enum class RecordEnd {
-  repeat,     // sample k % n: a periodic disturbance (the thesis runtime's default)
+  repeat,     // sample k % n: a periodic disturbance (listing B.17's default)
   hold_last,  // the last sample for every k >= n (and the first for k < 0)
 };
 
