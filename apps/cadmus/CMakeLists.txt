@@ -7,3 +7,5 @@ add_executable(cadmus main.cpp demo_spindle.cpp generate_cutting_forces.cpp
   progress_line.cpp)
 # The command line compiles against the public headers only (the session layer's).
 target_link_libraries(cadmus PRIVATE cadmus_session cadmus_warnings fmt::fmt CLI11::CLI11)
+# `cadmus --version` prints the project version.
+target_compile_definitions(cadmus PRIVATE CADMUS_VERSION="${PROJECT_VERSION}")

@@ -13,16 +13,20 @@
 #include "cadmus/session.hpp"
 #include "run_summary.hpp"
 #include "scenario_command.hpp"
+#include "version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Cadmus: hardware-in-the-loop simulation of the machine a controller drives"};
+  app.set_version_flag("--version", cadmus::app::version_text(),
+                       "print the version and the plant ABI");
+  app.footer("Chapter and section numbers are those of the thesis cited in docs/sources.md.");
   app.require_subcommand(1);
 
   auto* demo = app.add_subcommand("demo", "built-in demonstrations");
   demo->require_subcommand(1);
   cadmus::app::SpindleDemoOptions spindle;
   auto* spindle_cmd =
-      demo->add_subcommand("spindle", "spindle drive (SPEC section 5) under a constant command");
+      demo->add_subcommand("spindle", "spindle drive (thesis chapter 5) under a constant command");
   spindle_cmd->add_option("--duration", spindle.duration_s, "simulated time [s]")
       ->capture_default_str();
   spindle_cmd->add_option("--command", spindle.command_nm, "torque command [N m]")
@@ -32,7 +36,7 @@ int main(int argc, char** argv) {
 
   cadmus::app::CuttingForcesOptions cutting;
   auto* cutting_cmd = app.add_subcommand(
-      "cutting-forces", "write the milling cutting-force files of SPEC section 6 (float32)");
+      "cutting-forces", "write the milling cutting-force files of thesis chapter 6 (float32)");
   cutting_cmd->add_option("--load", cutting.load, "light (1 kN), medium (2.5 kN), heavy (4 kN)")
       ->check(CLI::IsMember({"light", "medium", "heavy"}))
       ->capture_default_str();

@@ -1,5 +1,5 @@
 // Synchronised PWM receiver for non-real-time runs: a sync edge opens a window of
-// one PWM period whose end latches the count and triggers the step (SPEC 7, thesis 5.2.3.2).
+// one PWM period whose end latches the count and triggers the step (thesis section 5.2.3.2).
 #pragma once
 
 #include <cstdint>
@@ -21,7 +21,7 @@ enum class PwmSyncSource {
 // exactly once; a sync exactly at a window's end first closes that window,
 // then opens the next (back-to-back periods). With input_rising_edge, a duty
 // of 0 or 100 % has no rising edge and so never triggers: the reason the
-// thesis asks for a duty strictly inside (0, 100 %) in that mode.
+// thesis asks for a duty strictly inside (0, 100 %) in that mode (section 5.2.3.2).
 // Edges come in non-decreasing tick order; an older one is counted in
 // out_of_order_edges() and ignored.
 class SyncedPwmReceiver {

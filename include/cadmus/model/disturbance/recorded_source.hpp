@@ -1,4 +1,4 @@
-// A pre-recorded disturbance (SPEC sections 6 and 8, listing B.17's behaviour):
+// A pre-recorded disturbance (thesis sections 6.2.2 and 6.3.1, listing B.17's behaviour):
 // a window of a stored record played one sample per step, repeated or held.
 #pragma once
 
@@ -15,7 +15,7 @@ namespace cadmus::model {
 
 // What step k gives once k runs past the end of the window.
 enum class RecordEnd {
-  repeat,     // sample k % n: a periodic disturbance (the thesis runtime's default)
+  repeat,     // sample k % n: a periodic disturbance (listing B.17's default)
   hold_last,  // the last sample for every k >= n (and the first for k < 0)
 };
 
