@@ -48,8 +48,8 @@ int main(int argc, char** argv) {
   cutting_cmd->add_option("--name", cutting.name, "file prefix (default: the load's name)");
 
   std::string plant_file;
-  auto* check_cmd = app.add_subcommand("check", "check a plant file; list every problem");
-  check_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
+  auto* check_cmd = app.add_subcommand("check", "check a plant file (or a scenario with its plant); list every problem");
+  check_cmd->add_option("FILE", plant_file, "plant.yaml or scenario.yaml")->required();
   auto* build_cmd = app.add_subcommand("build", "compile a plant file (cached by content)");
   build_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
   cadmus::app::OfflineRunOptions run;
@@ -58,7 +58,11 @@ int main(int argc, char** argv) {
   bool check_only = false;
   auto* run_cmd = app.add_subcommand("run", "run a scenario, or a plant offline");
   run_cmd->add_option("FILE", run.file, "scenario.yaml, or plant.yaml with --offline")->required();
-  run_cmd->add_flag("--offline", offline, "a plant: as fast as possible, inputs held as set");
+  run_cmd->add_flag("--offline", offline,
+                    "a plant: as fast as possible, inputs held as set; a scenario: as --clock offline");
+  std::string clock;
+  run_cmd->add_option("--clock", clock, "a scenario: offline, realtime, lockstep or scaled:FACTOR, "
+                                        "in place of the scenario's clock");
   run_cmd->add_option("--duration", run.duration_s, "simulated time [s]");
   run_cmd->add_option("--set", run.sets, "name=value or name[i]=value, before the first step");
   run_cmd->add_option("--record", run.record_csv, "write every step to this CSV file");
@@ -94,7 +98,15 @@ int main(int argc, char** argv) {
   try {
     if (spindle_cmd->parsed()) return cadmus::app::run_spindle_demo(spindle);
     if (cutting_cmd->parsed()) return cadmus::app::run_cutting_forces(cutting);
-    if (check_cmd->parsed()) return cadmus::app::check_command(plant_file);
+    if (check_cmd->parsed()) {
+      if (cadmus::scenario_named_plant(plant_file)) {  // a scenario: checked with its plant, as run --check
+        cadmus::app::ScenarioRunOptions o;
+        o.file = plant_file;
+        o.check_only = true;
+        return cadmus::app::run_scenario_command(o);
+      }
+      return cadmus::app::check_command(plant_file);
+    }
     if (grade_cmd->parsed()) return cadmus::app::grade_command(grade);
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
@@ -111,6 +123,12 @@ int main(int argc, char** argv) {
         o.monitor_port = monitor_port;
         o.score_json = score_json;
         o.pace = pace;
+        o.quiet = run.quiet;
+        if (offline && !clock.empty() && clock != "offline") {
+          throw cadmus::Error(cadmus::ErrorCode::invalid_argument,
+                              "--offline and --clock " + clock + " ask for two different clocks");
+        }
+        o.clock = offline ? std::string("offline") : clock;
         return cadmus::app::run_scenario_command(o);
       }
       if (!offline) {

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 #include <signal.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cstdio>
@@ -10,6 +11,7 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/session.hpp"
+#include "progress_line.hpp"
 #include "run_summary.hpp"
 
 namespace cadmus::app {
@@ -44,6 +46,7 @@ SessionOptions session_options(const ScenarioRunOptions& o) {
   if (o.monitor) s.monitor = true;
   if (o.monitor_port >= 0) s.monitor_port = o.monitor_port;
   if (o.pace >= 0.0) s.pace = o.pace;
+  if (!o.clock.empty()) s.clock = o.clock;
   s.controller = o.controller;
   s.interrupt = &interrupted;
   s.on_linger = [](double seconds, const std::string& url) {
@@ -81,7 +84,10 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   install_signal_handlers();
   session.start();
   announce(session, options);
-  session.run();
+  {
+    ProgressLine line(session, !options.quiet && isatty(STDERR_FILENO));
+    session.run();
+  }
   const auto& report = session.finish();
   fmt::print("{}", run_summary(report));
   if (!options.timing_json.empty()) write_file(options.timing_json, run::timing_json(report), "timing statistics");

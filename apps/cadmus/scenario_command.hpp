@@ -9,17 +9,6 @@
 
 namespace cadmus::app {
 
-// What a run ended with, for a caller that runs several (`cadmus grade`).
-struct ScenarioOutcome {
-  struct Figure {
-    std::string name, unit;
-    double value;  // NaN: no step in its window
-  };
-  std::string status, reason;
-  long long steps = 0;
-  std::vector<Figure> score;
-};
-
 struct ScenarioRunOptions {
   std::string file;
   double duration_s = 0.0;        // > 0 overrides the scenario's
@@ -32,9 +21,10 @@ struct ScenarioRunOptions {
   std::string score_json;         // write the score here
   std::vector<std::string> controller;  // non-empty: replaces the scenario's controller command
   bool no_monitor = false;        // do not serve the monitor even if the scenario asks
-  ScenarioOutcome* outcome = nullptr;   // filled at the end when given
   std::optional<std::uint64_t> seed;    // overrides the scenario's seed
   double pace = -1.0;             // >= 0 overrides a lockstep clock's pace
+  std::string clock;              // non-empty: replaces the scenario's clock (--clock)
+  bool quiet = false;             // no progress line on a terminal
 };
 
 int run_scenario_command(const ScenarioRunOptions& options);

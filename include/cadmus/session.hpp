@@ -40,6 +40,9 @@ struct SessionOptions {
   std::optional<bool> monitor;               // serve the browser monitor, or not
   std::optional<int> monitor_port;           // 0: any free port
   std::optional<double> pace;                // lockstep only: at most this many simulated s per wall s
+  // Replaces the scenario's clock: "offline", "realtime", "lockstep" or
+  // "scaled:F" (F simulated seconds per wall second).
+  std::optional<std::string> clock;
   std::vector<std::string> controller;       // replaces the scenario's controller command
   std::filesystem::path controller_folder;   // where it runs (default: the current folder)
   std::string controller_output;             // its stdout and stderr go to this file ("" inherit)
@@ -58,6 +61,8 @@ struct SessionOptions {
 // or is no readable YAML at all, so that opening it as one says why; false
 // for a plant file.
 bool is_scenario_file(const std::filesystem::path& file);
+// True only when the file's top level names a `plant:`.
+bool scenario_named_plant(const std::filesystem::path& file);
 
 class Session {
  public:

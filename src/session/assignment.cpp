@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <vector>
 
 #include "cadmus/error.hpp"
+#include "plantdef/names.hpp"
 
 namespace cadmus {
 namespace {
@@ -31,7 +33,10 @@ Assignment resolve_name(const plant::Plant& plant, std::string_view text, const 
     a.variable = plant.index_of(a.name);
     (void)plant.handle(a.variable, a.element);  // checks the element
   } catch (const Error& e) {
-    refuse(origin, e.what());
+    std::vector<std::string> names;
+    for (const auto& v : plant.variables()) names.push_back(v.name);
+    const auto near = plantdef::closest(a.name, names);
+    refuse(origin, std::string(e.what()) + (near.empty() || near == a.name ? "" : "; did you mean '" + near + "'?"));
   }
   a.kind = plant.variables()[a.variable].kind;
   return a;

@@ -2,6 +2,8 @@
 // (or found in the cache) and loaded, the caller's overrides applied, every
 // name bound. Nothing is opened or started here, so a check has no effect.
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -46,6 +48,41 @@ plant::Plant load_plant(const scenario::ScenarioSpec& s) {
   return plant::Plant::load(built.shared_object);
 }
 
+// --clock: another clock than the scenario's, checked as the scenario's own is.
+void apply_clock(scenario::ScenarioSpec& s, const std::string& text) {
+  auto& c = s.clock;
+  if (text == "offline") {
+    c.mode = scenario::ClockMode::offline;
+  } else if (text == "realtime") {
+    c.mode = scenario::ClockMode::realtime;
+  } else if (text == "lockstep") {
+    if (s.link.transport == scenario::Transport::none) {
+      throw Error(ErrorCode::invalid_argument, "--clock lockstep: " + s.file +
+                                                   " has no link, and a lockstep clock needs one: the controller is "
+                                                   "the timing master");
+    }
+    c.mode = scenario::ClockMode::lockstep;
+  } else if (text.rfind("scaled:", 0) == 0) {
+    char* end = nullptr;
+    const double factor = std::strtod(text.c_str() + 7, &end);
+    if (text.size() == 7 || *end != '\0' || !(factor > 0.0) || !std::isfinite(factor)) {
+      throw Error(ErrorCode::invalid_argument,
+                  "--clock '" + text + "': the factor after scaled: must be a positive number");
+    }
+    c.mode = scenario::ClockMode::scaled;
+    c.factor = factor;
+  } else {
+    throw Error(ErrorCode::invalid_argument,
+                "--clock '" + text + "' must be offline, realtime, lockstep or scaled:FACTOR");
+  }
+  if (c.mode != scenario::ClockMode::lockstep && s.duration_s <= 0.0 && s.stop_when.empty() &&
+      s.finish_when.empty()) {
+    throw Error(ErrorCode::invalid_argument, "--clock " + text + ": " + s.file +
+                                                 " ends only on its controller (no duration, stop_when or "
+                                                 "finish_when): give --duration");
+  }
+}
+
 void apply_overrides(scenario::ScenarioSpec& s, const SessionOptions& o) {
   if (o.duration_s) {
     if (!(*o.duration_s > 0.0) || !std::isfinite(*o.duration_s)) {
@@ -53,6 +90,7 @@ void apply_overrides(scenario::ScenarioSpec& s, const SessionOptions& o) {
     }
     s.duration_s = *o.duration_s;
   }
+  if (o.clock) apply_clock(s, *o.clock);
   if (o.record) s.record.file = *o.record;
   if (o.seed) s.seed = *o.seed;
   if (o.monitor) s.monitor.enabled = *o.monitor;

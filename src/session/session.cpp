@@ -40,6 +40,8 @@ bool is_scenario_file(const fs::path& file) {
   return scenario::looks_like_scenario(file) || !scenario::is_yaml_map(file);
 }
 
+bool scenario_named_plant(const fs::path& file) { return scenario::looks_like_scenario(file); }
+
 bool CallbackSink::push(std::span<const double> record) noexcept {
   try {
     f_(record);

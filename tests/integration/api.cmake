@@ -20,3 +20,9 @@ set_tests_properties(api_doc_example PROPERTIES LABELS integration
 cadmus_test(test_session integration api/test_session.cpp)
 target_compile_definitions(test_session PRIVATE
   CADMUS_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/plant-cache")
+
+# The layers hold: a lower layer's source cannot include an upper layer's header.
+add_test(NAME layers_reverse_include
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers/reverse_include.py
+          ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(layers_reverse_include PROPERTIES LABELS unit)
