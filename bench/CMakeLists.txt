@@ -48,8 +48,8 @@ add_custom_target(bench_realtime
   USES_TERMINAL
   COMMENT "Benchmarking real-time wake-up latency against cyclictest")
 
-# The binary log recorder at 32 channels x 10 kHz against the CSV recorder under the same
-# load (bench/run_recorder.sh DURATION_S; BENCHMARKS.md "Recorder"). A plain timed run.
+# The recording at 32 channels x 10 kHz: the binary log alone against the log and the live
+# CSV under the same load (bench/run_recorder.sh DURATION_S; BENCHMARKS.md "Recorder"). A plain timed run.
 add_executable(cadmus_bench_recorder bench_recorder.cpp)
 target_include_directories(cadmus_bench_recorder PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(cadmus_bench_recorder PRIVATE cadmus_core Threads::Threads cadmus_warnings)
@@ -58,4 +58,4 @@ add_custom_target(bench_recorder
           ${CMAKE_CURRENT_BINARY_DIR}/recorder
   DEPENDS cadmus_bench_recorder
   USES_TERMINAL
-  COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the CSV peer")
+  COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the log and CSV peer")

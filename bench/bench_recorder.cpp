@@ -1,9 +1,11 @@
-// The binary log recorder under the load of SPEC section 9's monitor case: 32
-// channels at 10 kHz from a producer thread on absolute deadlines, with the
-// recorder thread's CPU share from /proc/self/task/<tid>/stat against wall
-// time; the CSV recorder under the same load is the peer (BENCHMARKS.md
-// "Recorder"). A measurement, not a test: it exits 0 when the run completes,
-// whatever the figures, after checking that every written record reads back.
+// The recording under a monitor's load, 32 channels at 10 kHz: a producer thread on absolute deadlines pushes into a
+// record::Recording, and the writer thread's CPU share comes from
+// /proc/self/task/<tid>/stat against wall time. `--recorder log` records to a
+// .cadlog (the binary log alone); `--recorder csv`, the peer, to a .csv: the
+// same thread then writes the log and the live CSV from the same records
+// (BENCHMARKS.md "Recorder"). A measurement, not a test: it exits 0 when the
+// run completes, whatever the figures, after checking that every written
+// record reads back from the log and that the CSV has a row for each.
 #include <dirent.h>
 #include <sys/resource.h>
 #include <time.h>
@@ -23,8 +25,7 @@
 #include <vector>
 
 #include "cadmus/record/log_reader.hpp"
-#include "cadmus/record/log_recorder.hpp"
-#include "run/csv_recorder.hpp"
+#include "cadmus/record/recording.hpp"
 
 namespace {
 
@@ -42,7 +43,7 @@ struct Options {
 struct Result {
   std::uint64_t pushed = 0, written = 0, lost = 0, late = 0;
   double wall_s = 0, recorder_cpu_s = 0, producer_cpu_s = 0, max_late_us = 0;
-  std::uint64_t bytes = 0;
+  std::uint64_t bytes = 0, csv_bytes = 0;
   std::string check;
 };
 
@@ -163,27 +164,30 @@ int new_task(const std::set<int>& before) {
   return -1;
 }
 
-Result run_csv(const Options& o, const fs::path& file) {
-  const auto before = task_ids();
-  cadmus::run::CsvRecorder recorder(file, bench_layout(o.channels), {});
-  Result r = measure(o, recorder, new_task(before));
-  r.check = "not read back (the peer)";
-  return r;
-}
-
-Result run_log(const Options& o, const fs::path& file) {
-  const auto before = task_ids();
-  cadmus::record::LogRecorder recorder(file, bench_layout(o.channels));
-  Result r = measure(o, recorder, new_task(before));
-  r.check = check_log(file, r, o.channels);
-  return r;
+std::uint64_t lines_in(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::uint64_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
 }
 
 Result run(const Options& o) {
-  const fs::path file = o.dir / (o.recorder == "csv" ? "bench_recorder.csv" : "bench_recorder.log");
-  Result r = o.recorder == "csv" ? run_csv(o, file) : run_log(o, file);
-  r.bytes = fs::file_size(file);
-  if (!o.keep) fs::remove(file);
+  const fs::path path = o.dir / (o.recorder == "csv" ? "bench_recorder.csv" : "bench_recorder.cadlog");
+  const auto before = task_ids();
+  cadmus::record::Recording recording(path, bench_layout(o.channels));
+  Result r = measure(o, recording, new_task(before));
+  const auto target = recording.target();
+  r.check = check_log(target.log, r, o.channels);
+  r.bytes = fs::file_size(target.log);
+  if (!target.csv.empty()) {
+    r.csv_bytes = fs::file_size(target.csv);
+    const std::uint64_t rows = lines_in(target.csv) - 1;
+    r.check += rows == r.written ? "; a CSV row for each" : "; CSV rows differ: " + std::to_string(rows);
+  }
+  if (!o.keep) {
+    fs::remove(target.log);
+    if (!target.csv.empty()) fs::remove(target.csv);
+  }
   return r;
 }
 
@@ -223,13 +227,14 @@ int main(int argc, char** argv) {
   const Result r = run(o);
   std::printf(
       "{\"recorder\": \"%s\", \"channels\": %d, \"rate_hz\": %.0f, \"duration_s\": %.1f,\n"
-      " \"pushed\": %llu, \"written\": %llu, \"lost\": %llu, \"bytes\": %llu,\n"
+      " \"pushed\": %llu, \"written\": %llu, \"lost\": %llu, \"bytes\": %llu, \"csv_bytes\": %llu,\n"
       " \"wall_s\": %.2f, \"recorder_cpu_s\": %.2f, \"recorder_cpu_share\": %.4f,\n"
       " \"producer_cpu_s\": %.2f, \"late_wakeups\": %llu, \"max_late_us\": %.0f,\n"
       " \"check\": \"%s\"}\n",
       o.recorder.c_str(), o.channels, o.rate_hz, o.duration_s,
       static_cast<unsigned long long>(r.pushed), static_cast<unsigned long long>(r.written),
-      static_cast<unsigned long long>(r.lost), static_cast<unsigned long long>(r.bytes), r.wall_s,
+      static_cast<unsigned long long>(r.lost), static_cast<unsigned long long>(r.bytes),
+      static_cast<unsigned long long>(r.csv_bytes), r.wall_s,
       r.recorder_cpu_s, r.recorder_cpu_s / r.wall_s, r.producer_cpu_s,
       static_cast<unsigned long long>(r.late), r.max_late_us, r.check.c_str());
   return 0;

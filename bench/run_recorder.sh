@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Runs the recorder benchmark: the binary log recorder, then the CSV recorder
-# as its peer, each for DURATION seconds of 32 channels at 10 kHz, and prints
-# both results (JSON, also kept in OUT_DIR) and the CPU shares side by side.
+# Runs the recorder benchmark: a recording to a .cadlog (the binary log alone),
+# then, as its peer, a recording to a .csv (the log and the live CSV from the
+# same writer thread), each for DURATION seconds of 32 channels at 10 kHz, and
+# prints both results (JSON, also kept in OUT_DIR) and the CPU shares side by side.
 # A measurement, not a test: exit 0 whatever the figures, non-zero only when
 # a run itself fails. The recordings are written to OUT_DIR and removed.
 #
@@ -37,5 +38,5 @@ for r in (log, csv):
           f"recorder thread {r['recorder_cpu_s']:.2f} s CPU in {r['wall_s']:.1f} s wall "
           f"= {100 * r['recorder_cpu_share']:.2f} %; {r['check']}")
 if csv['recorder_cpu_s'] > 0:
-    print(f"log / csv recorder CPU: {log['recorder_cpu_s'] / csv['recorder_cpu_s']:.3f}")
+    print(f"log / log+csv recorder CPU: {log['recorder_cpu_s'] / csv['recorder_cpu_s']:.3f}")
 PY

@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--offline", offline, "a plant: as fast as possible, inputs held as set");
   run_cmd->add_option("--duration", run.duration_s, "simulated time [s]");
   run_cmd->add_option("--set", run.sets, "name=value or name[i]=value, before the first step");
-  run_cmd->add_option("--record", run.record_csv, "write every step to this CSV file");
+  run_cmd->add_option("--record", run.record_csv, "record every step: PATH.csv (live CSV), .mat or .dat (exported at the end) or .cadlog; a binary log PATH.cadlog is always written");
   run_cmd->add_option("--timing-json", timing_json, "a scenario: write timing statistics here");
   run_cmd->add_flag("--check", check_only, "a scenario: check it and its plant, do not run");
   bool monitor = false;

@@ -6,11 +6,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
+#include <filesystem>
 #include <optional>
+#include <thread>
 
 #include "cadmus/error.hpp"
 #include "cadmus/plant/plant.hpp"
+#include "cadmus/record/plant_layout.hpp"
+#include "cadmus/record/recording.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 
@@ -43,43 +46,28 @@ std::optional<plantdef::BuildResult> build(const std::string& file, bool say) {
   return result;
 }
 
-// Every recorded column: all variables but constants, arrays element by element.
-struct Column {
-  std::string header;
-  plant::Handle handle;
-};
-
-std::vector<Column> columns(const plant::Plant& p) {
-  std::vector<Column> out;
-  for (const auto& e : plant::recordable_elements(p)) out.push_back({e.name, p.handle(e.variable, e.element)});
-  return out;
-}
-
-class CsvRecorder {
+// The run's recording (docs/recording.md): every recordable variable each
+// step. The run owes no deadline, so it waits for the writer rather than
+// lose a record.
+class PlantRecording {
  public:
-  CsvRecorder(const std::string& path, std::vector<Column> columns)
-      : file_(std::fopen(path.c_str(), "w")), columns_(std::move(columns)) {
-    if (!file_) {
-      throw Error(ErrorCode::invalid_argument, "cannot write recording '" + path + "'");
-    }
-    std::setvbuf(file_.get(), nullptr, _IOFBF, 1 << 20);
-    std::fputs("time_s", file_.get());
-    for (const auto& c : columns_) fmt::print(file_.get(), ",{}", c.header);
-    std::fputc('\n', file_.get());
-  }
+  PlantRecording(const plant::Plant& p, const std::string& path)
+      : plant_(p), handles_(record::plant_layout_handles(p)), record_(handles_.size() + 1),
+        recording_(std::filesystem::path(path), record::plant_layout(p), p.variables()) {}
 
-  void record(double t) {
-    fmt::print(file_.get(), "{}", t);
-    for (const auto& c : columns_) fmt::print(file_.get(), ",{}", c.handle.get());
-    std::fputc('\n', file_.get());
+  void record() {
+    record_[0] = plant_.time_s();
+    for (std::size_t i = 0; i < handles_.size(); ++i) record_[i + 1] = handles_[i].get();
+    while (!recording_.ready()) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    recording_.push(record_);
   }
+  record::RecordingSummary finish() { return recording_.finish(); }
 
  private:
-  struct Closer {
-    void operator()(std::FILE* f) const { std::fclose(f); }
-  };
-  std::unique_ptr<std::FILE, Closer> file_;
-  std::vector<Column> columns_;
+  const plant::Plant& plant_;
+  std::vector<plant::Handle> handles_;
+  std::vector<double> record_;
+  record::Recording recording_;
 };
 
 void show_progress(double t, double duration, bool final) {
@@ -149,24 +137,27 @@ int run_offline_command(const OfflineRunOptions& options) {
 
   const double h = p.sample_time_s();
   const auto steps = static_cast<std::int64_t>(std::llround(options.duration_s / h));
-  std::optional<CsvRecorder> csv;
-  if (!options.record_csv.empty()) {
-    csv.emplace(options.record_csv, columns(p));
-    csv->record(0.0);
-  }
+  std::optional<PlantRecording> recording;
+  if (!options.record_csv.empty()) recording.emplace(p, options.record_csv);
   const bool progress = !options.quiet && isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto last_shown = start;
-  for (std::int64_t k = 0; k < steps; ++k) {
-    p.step_checked();
-    if (csv) csv->record(p.time_s());
-    if (progress && (k & 1023) == 0) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_shown > std::chrono::milliseconds(200)) {
-        show_progress(p.time_s(), options.duration_s, false);
-        last_shown = now;
+  try {
+    if (recording) recording->record();
+    for (std::int64_t k = 0; k < steps; ++k) {
+      p.step_checked();
+      if (recording) recording->record();
+      if (progress && (k & 1023) == 0) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_shown > std::chrono::milliseconds(200)) {
+          show_progress(p.time_s(), options.duration_s, false);
+          last_shown = now;
+        }
       }
     }
+  } catch (...) {
+    if (recording) (void)recording->finish();  // what was recorded before the failure stays
+    throw;
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   if (progress) show_progress(p.time_s(), options.duration_s, true);
@@ -174,7 +165,11 @@ int run_offline_command(const OfflineRunOptions& options) {
              "{:.1f} x real time\n",
              p.name(), steps, h, p.time_s(), wall.count(),
              static_cast<double>(steps) / wall.count(), p.time_s() / wall.count());
-  if (csv) fmt::print("recorded to {}\n", options.record_csv);
+  if (recording) {
+    const auto summary = recording->finish();
+    fmt::print("{}", summary.describe());
+    if (!summary.failure.empty()) return 1;
+  }
   return 0;
 }
 

@@ -25,13 +25,11 @@
 #include "cadmus/run/command_queue.hpp"
 #include "cadmus/run/live_status.hpp"
 #include "cadmus/plant/plant.hpp"
-#include "cadmus/record/log_recorder.hpp"
-#include "export_command.hpp"
+#include "cadmus/record/recording.hpp"
 #include "plant_commands.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 #include "run/controller_process.hpp"
-#include "run/csv_recorder.hpp"
 #include "run/executive.hpp"
 #include "run/realtime_setup.hpp"
 #include "run/resolved_scenario.hpp"
@@ -279,28 +277,13 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     map = std::make_unique<link::RegisterMap>(register_specs(*spec));
     link = open_link(*spec, *map);
   }
-  // Every recording is the binary log (readable after a crash, docs/recording.md);
-  // a .csv is also written as the run goes, a .mat or .dat exported from the
-  // log at the end.
-  std::unique_ptr<run::CsvRecorder> recorder;
-  std::unique_ptr<record::LogRecorder> log;
+  // The recording, by the file's extension (docs/recording.md): always the
+  // binary log, and a live .csv, or a .mat or .dat made at the end.
+  std::unique_ptr<record::Recording> recording;
   std::vector<run::RecordSink*> sinks;
-  const fs::path record_path = spec->record.file;
-  const std::string record_format = record_path.extension().string();
-  fs::path log_path;
   if (!spec->record.file.empty()) {
-    if (record_format != ".csv" && record_format != ".mat" && record_format != ".dat" &&
-        record_format != ".cadlog") {
-      throw Error(ErrorCode::invalid_argument, "recording '" + spec->record.file +
-                                                   "': the name must end in .csv, .mat, .dat or .cadlog");
-    }
-    log_path = record_format == ".cadlog" ? record_path : fs::path(spec->record.file + ".cadlog");
-    log = std::make_unique<record::LogRecorder>(log_path, layout, plant->variables());
-    sinks.push_back(log.get());
-    if (record_format == ".csv") {
-      recorder = std::make_unique<run::CsvRecorder>(spec->record.file, layout, plant->variables());
-      sinks.push_back(recorder.get());
-    }
+    recording = std::make_unique<record::Recording>(fs::path(spec->record.file), layout, plant->variables());
+    sinks.push_back(recording.get());
   }
   // The monitor, when asked for: one more sink, the source of commands.
   run::LiveStatus live;
@@ -382,22 +365,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
                controller->finish(spec->controller->exit_timeout_s));
   }
   print_summary(*spec, *plant, *resolved, result, link_name, link_counters, map.get());
-  if (log) {
-    fmt::print("  recorded {} steps to {} ({} lost)\n", log->written(), log_path.string(), log->lost());
-    if (log->failed()) fmt::print("  recording failed: {}\n", log->failure());
-  }
-  if (recorder) {
-    fmt::print("  and as CSV to {} ({} rows, {} lost)\n", recorder->file().string(), recorder->written(),
-               recorder->lost());
-  }
-  if (log && (record_format == ".mat" || record_format == ".dat")) {
-    app::ExportOptions eo;
-    eo.log = log_path.string();
-    eo.format = record_format.substr(1);
-    eo.out = record_format == ".dat" ? (record_path.parent_path() / record_path.stem()).string()
-                                     : record_path.string();
-    export_command(eo);
-  }
+  if (recording) fmt::print("{}", recording->finish().describe());
   if (!options.timing_json.empty()) write_timing_json(options.timing_json, result);
   if (!options.score_json.empty()) {
     std::ofstream out(options.score_json);

@@ -1,9 +1,8 @@
 #include "cadmus/record/export_selection.hpp"
 
-#include <cmath>
-
 #include "cadmus/error.hpp"
 #include "cadmus/record/column_selection.hpp"
+#include "cadmus/record/csv_rows.hpp"
 
 namespace cadmus::record {
 
@@ -35,17 +34,10 @@ std::vector<std::string> event_texts(const LogReader& log) {
 }
 
 std::vector<std::string> events_by_row(const LogReader& log, const ExportPlan& plan) {
-  const std::vector<std::string> texts = event_texts(log);
-  const auto& events = log.events();
-  const double step_s = log.header().layout.step_s;
+  CsvEventColumn column(log.header().layout, log.header().variables);
+  for (const auto& e : log.events()) column.add(e);
   std::vector<std::string> rows(plan.rows.size());
-  std::size_t next = 0;  // events are in the order applied, so steps never decrease
-  for (std::size_t i = 0; i < plan.rows.size() && next < events.size(); ++i) {
-    // A row at time t ends step t / h - 1: it shows events applied before it.
-    const auto row_step = std::llround(log.record(plan.rows[i])[0] / step_s);
-    for (; next < events.size() && events[next].step + 1 <= row_step; ++next)
-      rows[i] += (rows[i].empty() ? "" : "; ") + texts[next];
-  }
+  for (std::size_t i = 0; i < plan.rows.size(); ++i) rows[i] = column.take(log.record(plan.rows[i])[0]);
   return rows;
 }
 

@@ -14,8 +14,7 @@
 #include "cadmus/link/udp_link.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
-#include "run/csv_recorder.hpp"
-#include "run/csv_recorder.hpp"
+#include "cadmus/record/recording.hpp"
 #include "run/executive.hpp"
 #include "run/resolved_scenario.hpp"
 #include "scenario/parse_scenario.hpp"
@@ -43,9 +42,9 @@ long allocations_in_run(double duration_s) {
   for (const auto& r : spec->link.registers) specs.push_back(r.spec);
   cadmus::link::RegisterMap map(specs);
   auto link = cadmus::link::open_udp({"127.0.0.1", 0}, map, false);
-  cadmus::run::CsvRecorder recorder(fs::path(CADMUS_BINARY_DIR) / "tests" / "everything.csv",
-                                    cadmus::run::record_layout(*spec, plant, *resolved),
-                                    plant.variables());
+  cadmus::record::Recording recorder(fs::path(CADMUS_BINARY_DIR) / "tests" / "everything.csv",
+                                     cadmus::run::record_layout(*spec, plant, *resolved),
+                                     plant.variables());
   cadmus::run::CommandQueue commands;  // empty, but polled every step
   cadmus::run::LiveStatus live;
   cadmus::run::ExecutiveOptions eo;

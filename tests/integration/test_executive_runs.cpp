@@ -26,7 +26,7 @@
 #include "cadmus_fw/ctl_file.h"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
-#include "run/csv_recorder.hpp"
+#include "cadmus/record/recording.hpp"
 #include "run/executive.hpp"
 #include "run/resolved_scenario.hpp"
 #include "scenario/parse_scenario.hpp"
@@ -130,8 +130,8 @@ void run_in_process(const fs::path& scenario_file, const fs::path& conf, const f
   for (const auto& r : spec->link.registers) specs.push_back(r.spec);
   cadmus::link::RegisterMap map(specs);
   InProcessController controller(map, controller_config(conf));
-  cadmus::run::CsvRecorder recorder(out, cadmus::run::record_layout(*spec, plant, *resolved),
-                                    plant.variables());
+  cadmus::record::Recording recorder(out, cadmus::run::record_layout(*spec, plant, *resolved),
+                                     plant.variables());
   cadmus::run::ExecutiveOptions eo;
   eo.clock = spec->clock;
   cadmus::run::Executive executive(plant, *resolved, &controller, &map, {&recorder}, eo);
@@ -203,12 +203,12 @@ TEST_F(ExecutiveRuns, ScriptedEventsActAtTheirStepAndAppearInTheRecording) {
     const auto a = cells(base[i]), b = cells(run[i]);
     ASSERT_EQ(std::vector(a.begin(), a.begin() + 7), std::vector(b.begin(), b.begin() + 7)) << "row " << i;
   }
-  EXPECT_EQ(cells(run[1002]).at(7), "\"speed sensor reads 5 rad/s high\"");
+  EXPECT_EQ(cells(run[1002]).at(7), "speed sensor reads 5 rad/s high");
   EXPECT_LT(std::stod(cells(run[1003])[3]), std::stod(cells(base[1003])[3]))
       << "a speed that reads high makes the PI controller cut the torque";
   // The kick is applied to the state before step 2000: the row after it jumps by 10 rad/s.
   const auto before = cells(run[2001]), after = cells(run[2002]);
-  EXPECT_EQ(after.at(7), "\"spindle kicked by 10 rad/s\"");
+  EXPECT_EQ(after.at(7), "spindle kicked by 10 rad/s");
   EXPECT_NEAR(std::stod(after[2]) - std::stod(before[2]), 10.0, 0.01);
   for (std::size_t i = 1; i < run.size(); ++i) {
     if (i != 1002 && i != 2002) {
@@ -254,16 +254,20 @@ TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
   auto& spec = run.spec;
   auto& plant = run.plant;
   auto& resolved = run.resolved;
-  cadmus::run::CsvRecorder recorder(work_dir / "backpressure.csv",
-                                    cadmus::run::record_layout(*spec, plant, *resolved), plant.variables(),
-                                    16);
+  cadmus::record::RecordingOptions small;
+  small.capacity = 16;
+  cadmus::record::Recording recorder(work_dir / "backpressure.csv",
+                                     cadmus::run::record_layout(*spec, plant, *resolved), plant.variables(),
+                                     small);
   cadmus::run::ExecutiveOptions eo;
   eo.clock = spec->clock;  // offline
   cadmus::run::Executive executive(plant, *resolved, nullptr, nullptr, {&recorder}, eo);
   const auto result = executive.run();
   EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
   EXPECT_EQ(result.lost_records, 0u);
+  recorder.close();
   EXPECT_EQ(recorder.written(), 20001u);
+  EXPECT_EQ(recorder.csv_rows(), 20001u);
   EXPECT_EQ(lines_of(work_dir / "backpressure.csv").size(), 20002u);
 }
 
@@ -275,8 +279,8 @@ TEST_F(ExecutiveRuns, CommandsPauseStepChangeAndStopARun) {
   auto& spec = run.spec;
   auto& plant = run.plant;
   auto& resolved = run.resolved;
-  cadmus::run::CsvRecorder recorder(work_dir / "commands.csv",
-                                    cadmus::run::record_layout(*spec, plant, *resolved), plant.variables());
+  cadmus::record::Recording recorder(work_dir / "commands.csv",
+                                     cadmus::run::record_layout(*spec, plant, *resolved), plant.variables());
   cadmus::run::CommandQueue commands;
   cadmus::run::LiveStatus live;
   cadmus::run::ExecutiveOptions eo;
@@ -307,6 +311,7 @@ TEST_F(ExecutiveRuns, CommandsPauseStepChangeAndStopARun) {
   ASSERT_TRUE(commands.push({CommandKind::set_variable, 9999, 0, -1, 0, 1.0}));  // no such variable
   ASSERT_TRUE(commands.push({CommandKind::stop}));
   runner.join();
+  recorder.close();
   EXPECT_EQ(result.status, cadmus::run::RunStatus::stopped);
   EXPECT_EQ(result.reason, "stopped from the monitor");
   EXPECT_EQ(result.commands_refused, 1u);

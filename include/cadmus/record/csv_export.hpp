@@ -4,21 +4,16 @@
 
 #include <filesystem>
 
+#include "cadmus/record/csv_rows.hpp"
 #include "cadmus/record/export_selection.hpp"
 #include "cadmus/record/log_reader.hpp"
 
 namespace cadmus::record {
 
-struct CsvFormat {
-  char delimiter = ',';  // not the decimal separator, a letter, a digit, + - . " or a newline
-  char decimal = '.';    // '.' or ','
-};
-
-// Header row "time_s<d>name<d>...", then one row a selected record; when the
-// log has events, a last column "event" with events_by_row(). time_s is
-// written with 15 significant digits (k h shows as the decimal it stands for),
-// every other value as the shortest text that reads back to the same double;
-// NaN and infinities as nan, inf, -inf. Returns the rows written. Throws
+// Header row "time_s<d>name<d>...<d>event", then one row a selected record,
+// its last cell events_by_row()'s, all made by csv_rows.hpp: with the default
+// format and selection, the same bytes as the live CSV the run wrote (a
+// Recording to a .csv). Returns the rows written. Throws
 // cadmus::Error naming the option for a bad format, naming the file when it
 // cannot be written.
 std::size_t export_csv(const LogReader& log, const std::filesystem::path& out,
