@@ -46,3 +46,12 @@ add_test(NAME docs_example_scenario
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/docs-example)
 set_tests_properties(docs_example_scenario PROPERTIES LABELS integration
   ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache")
+
+# The live CSV of a run is its log's CSV export, byte for byte; .mat and .dat
+# recordings are exported when the run ends (docs/recording.md).
+add_test(NAME record_same_bytes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_same_bytes.sh $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_offline_everything.yaml
+          ${PROJECT_BINARY_DIR}/tests/record-same-bytes ${CADMUS_PYTHON})
+set_tests_properties(record_same_bytes PROPERTIES LABELS integration
+  ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache")

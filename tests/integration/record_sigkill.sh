@@ -23,7 +23,13 @@ rows=$(($(wc -l < "$work/kill/back.csv") - 1))
 # Every row read back is whole and its time is its row number times 1 ms.
 awk -F, 'NR == 1 { cols = NF } NR > 1 { d = $1 - (NR - 2) * 0.001; if (d > 1e-9 || d < -1e-9 || NF != cols) { print "FAIL: row " NR ": " $0; exit 1 } }' \
   "$work/kill/back.csv" || exit 1
-echo "sigkill: $rows rows readable after kill -9 ($out)"
+# The live CSV is written from the same records after the log's chunk holds
+# them: whatever the kill left of it is the start of the log's export.
+csv_bytes=$(stat -c %s "$work/kill/run.csv")
+((csv_bytes > 0)) || { echo "FAIL: the live CSV is empty"; exit 1; }
+cmp -n "$csv_bytes" "$work/kill/run.csv" "$work/kill/back.csv" ||
+  { echo "FAIL: the live CSV is not the start of the log's export"; exit 1; }
+echo "sigkill: $rows rows readable after kill -9 ($out); the live CSV's $csv_bytes bytes are their start"
 
 # SIGTERM instead: the run ends cleanly (exit 130) and its log is complete.
 "$cadmus" run "$scenario" --record "$work/kill/term.csv" > "$work/kill/term.txt" 2>&1 &
@@ -43,4 +49,6 @@ if grep -q "warning" <<<"$out"; then echo "FAIL: a SIGTERM'd log is not complete
 csv_rows=$(($(wc -l < "$work/kill/term.csv") - 1))
 log_rows=$(($(wc -l < "$work/kill/term_back.csv") - 1))
 ((csv_rows == log_rows)) || { echo "FAIL: CSV has $csv_rows rows, the log $log_rows"; exit 1; }
-echo "sigterm: clean end, $log_rows rows in both the CSV and the log"
+cmp "$work/kill/term.csv" "$work/kill/term_back.csv" ||
+  { echo "FAIL: the live CSV and the export of its log differ"; exit 1; }
+echo "sigterm: clean end, $log_rows rows in both the CSV and the log, byte for byte the same"
