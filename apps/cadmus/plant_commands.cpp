@@ -6,8 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
+#include <filesystem>
 #include <optional>
+#include <thread>
 
 #include "cadmus/error.hpp"
 #include "cadmus/plant/plant.hpp"

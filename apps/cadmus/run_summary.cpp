@@ -58,17 +58,22 @@ std::string counters(const run::RunReport& r) {
 
 std::string recordings(const run::RunReport& r) {
   std::string out;
+  std::size_t dat_files = 0;
   for (const auto& rec : r.recordings) {
     if (rec.format == "cadlog") {
       out += fmt::format("  recorded {} step{} to {} ({} lost)\n", rec.written, rec.written == 1 ? "" : "s",
                          rec.path, rec.lost);
     } else if (rec.format == "csv") {
-      out += fmt::format("  and as CSV to {} ({} row{}, {} lost)\n", rec.path, rec.written,
-                         rec.written == 1 ? "" : "s", rec.lost);
+      out += fmt::format("  and as CSV to {} ({} row{})\n", rec.path, rec.written, rec.written == 1 ? "" : "s");
+    } else if (rec.format == "mat") {
+      out += fmt::format("  exported to {}\n", rec.path);
     } else {
-      out += fmt::format("  exported {} variables to {}\n", rec.written, rec.path);
+      ++dat_files;
     }
     if (!rec.failure.empty()) out += fmt::format("  recording failed: {}\n", rec.failure);
+  }
+  if (dat_files > 0) {
+    out += fmt::format("  exported {} float32 files, e.g. {}\n", dat_files, r.recordings.back().path);
   }
   return out;
 }

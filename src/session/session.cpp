@@ -7,9 +7,6 @@
 #include <thread>
 
 #include "assignment.hpp"
-#include "cadmus/record/dat_export.hpp"
-#include "cadmus/record/log_reader.hpp"
-#include "cadmus/record/mat_export.hpp"
 #include "scenario/parse_scenario.hpp"
 #include "session_impl.hpp"
 
@@ -53,20 +50,10 @@ bool CallbackSink::push(std::span<const double> record) noexcept {
 }
 
 // Every recording is the binary log (readable after a crash, docs/recording.md);
-// a .csv is also written as the run goes, a .mat or .dat exported from the log
-// at the end.
+// a .csv is also written as the run goes, a .mat or .dat exported at the end.
 void Session::Impl::open_recordings() {
   if (spec.record.file.empty()) return;
-  const fs::path path = fs::path(spec.record.file);
-  const std::string format = path.extension().string();
-  if (format != ".csv" && format != ".mat" && format != ".dat" && format != ".cadlog") {
-    throw Error(ErrorCode::invalid_argument,
-                "recording '" + spec.record.file + "': the name must end in .csv, .mat, .dat or .cadlog");
-  }
-  recordings.path = path;
-  recordings.log_path = format == ".cadlog" ? path : fs::path(spec.record.file + ".cadlog");
-  recordings.log = std::make_unique<record::LogRecorder>(recordings.log_path, layout, plant->variables());
-  if (format == ".csv") recordings.csv = std::make_unique<run::CsvRecorder>(path, layout, plant->variables());
+  recording = std::make_unique<record::Recording>(fs::path(spec.record.file), layout, plant->variables());
 }
 
 void Session::Impl::open_monitor() {
@@ -129,25 +116,24 @@ void Session::Impl::finish() {
   if (controller) report.controller_ending = controller->finish(spec.controller->exit_timeout_s);
   fill_report(*this, result);
   realtime.reset();
-  export_recording();
+  finish_recording();
   if (monitor) linger();
 }
 
-// A .mat or .dat recording is made from the binary log once it is closed.
-void Session::Impl::export_recording() {
-  const std::string format = recordings.path.extension().string();
-  if (!recordings.log || (format != ".mat" && format != ".dat")) return;
-  const record::LogReader log(recordings.log_path);
-  run::RecordingReport r;
-  r.format = format.substr(1);
-  if (format == ".mat") {
-    r.path = recordings.path.string();
-    r.written = record::export_mat(log, recordings.path, {}, record::MatVersion::v5).size();
-  } else {
-    r.path = (recordings.path.parent_path() / recordings.path.stem()).string() + "_*.dat";
-    r.written = record::export_dat(log, recordings.path.parent_path() / recordings.path.stem(), {}).size();
+// The recording's files, closed with the run (a .mat or .dat exported), in the report.
+void Session::Impl::finish_recording() {
+  if (!recording) return;
+  const auto summary = recording->finish();
+  const auto& t = summary.target;
+  run::RecordingReport log{t.log.string(), "cadlog", summary.records_written, summary.records_lost, summary.failure};
+  report.recordings.push_back(log);
+  if (t.format == record::RecordFormat::csv) {
+    report.recordings.push_back({t.csv.string(), "csv", summary.csv_rows, summary.records_lost, {}});
   }
-  report.recordings.push_back(r);
+  for (const auto& f : summary.exported) {
+    report.recordings.push_back({f.string(), t.format == record::RecordFormat::mat ? "mat" : "dat",
+                                 summary.records_written, 0, {}});
+  }
 }
 
 // The page shows the score once the run has ended, for `linger` seconds more.
@@ -258,8 +244,7 @@ void Session::start() {
   s.realtime.emplace(run::prepare_realtime(s.spec.clock));  // held until the run ends
   s.report.warnings = s.realtime->warnings;
   std::vector<run::RecordSink*> sinks;
-  if (s.recordings.log) sinks.push_back(s.recordings.log.get());
-  if (s.recordings.csv) sinks.push_back(s.recordings.csv.get());
+  if (s.recording) sinks.push_back(s.recording.get());
   if (s.monitor) sinks.push_back(&s.monitor->sink());
   for (auto* sink : s.extra_sinks) sinks.push_back(sink);
   for (auto& c : s.callbacks) sinks.push_back(c.get());

@@ -15,14 +15,13 @@
 #include "cadmus/link/register_map.hpp"
 #include "cadmus/monitor/monitor_server.hpp"
 #include "cadmus/plant/plant.hpp"
-#include "cadmus/record/log_recorder.hpp"
+#include "cadmus/record/recording.hpp"
 #include "cadmus/run/command_queue.hpp"
 #include "cadmus/run/live_status.hpp"
 #include "cadmus/run/run_report.hpp"
 #include "cadmus/session.hpp"
 #include "controller_link.hpp"
 #include "run/controller_process.hpp"
-#include "run/csv_recorder.hpp"
 #include "run/executive.hpp"
 #include "run/realtime_setup.hpp"
 #include "run/resolved_scenario.hpp"
@@ -45,14 +44,6 @@ class CallbackSink final : public run::RecordSink {
   std::uint64_t written_ = 0;
 };
 
-// The recordings of one run: the binary log always, a live CSV beside it.
-struct Recordings {
-  std::filesystem::path path;      // as asked for (.csv, .mat, .dat, .cadlog)
-  std::filesystem::path log_path;  // the binary log written underneath
-  std::unique_ptr<record::LogRecorder> log;
-  std::unique_ptr<run::CsvRecorder> csv;
-};
-
 struct Session::Impl {
   SessionOptions options;
   std::filesystem::path file;  // the scenario's, or the plant's
@@ -67,7 +58,7 @@ struct Session::Impl {
   bool finished = false;
   std::unique_ptr<link::RegisterMap> map;
   ControllerLink link;
-  Recordings recordings;
+  std::unique_ptr<record::Recording> recording;  // the binary log, a live CSV, an export
   run::LiveStatus live;
   run::CommandQueue commands;
   std::unique_ptr<monitor::MonitorServer> monitor;
@@ -86,7 +77,7 @@ struct Session::Impl {
   void start_controller();
   run::RunStatus advance(const run::Hold& hold);
   void finish();
-  void export_recording();
+  void finish_recording();
   void linger();
 };
 

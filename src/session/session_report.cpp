@@ -3,19 +3,6 @@
 #include "session_impl.hpp"
 
 namespace cadmus {
-namespace {
-
-run::RecordingReport recording_report(const std::string& path, const std::string& format,
-                                      const run::RecordSink& sink) {
-  run::RecordingReport r;
-  r.path = path;
-  r.format = format;
-  r.written = sink.written();
-  r.lost = sink.lost();
-  return r;
-}
-
-}  // namespace
 
 void fill_report(Session::Impl& s, const run::RunResult& result) {
   auto& r = s.report;
@@ -35,12 +22,6 @@ void fill_report(Session::Impl& s, const run::RunResult& result) {
     r.events.push_back({e.record.step, e.record.time_s, e.source, run::describe(e.record, s.layout, s.plant->variables())});
   }
   for (const auto& f : s.resolved->score) r.score.push_back({f.name(), f.unit(), f.describe(), f.value()});
-  if (const auto& log = s.recordings.log) {
-    auto rec = recording_report(s.recordings.log_path.string(), "cadlog", *log);
-    if (log->failed()) rec.failure = log->failure();
-    r.recordings.push_back(rec);
-  }
-  if (const auto& csv = s.recordings.csv) r.recordings.push_back(recording_report(csv->file().string(), "csv", *csv));
 }
 
 }  // namespace cadmus
