@@ -94,7 +94,11 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
-      if (cadmus::scenario::looks_like_scenario(run.file)) {
+      // A file that is missing or not YAML is read as the scenario it was meant to be
+      // (its error at its line), unless --offline says it is a plant.
+      const auto kind = cadmus::scenario::run_file_kind(run.file);
+      if (kind == cadmus::scenario::RunFileKind::scenario ||
+          (kind == cadmus::scenario::RunFileKind::unreadable && !offline)) {
         cadmus::app::ScenarioRunOptions o;
         o.file = run.file;
         o.duration_s = run.duration_s;

@@ -13,6 +13,7 @@
 #include "cadmus/model/disturbance/random_source.hpp"
 #include "cadmus/model/trajectory/gcode_source.hpp"
 #include "plantdef/names.hpp"
+#include "scenario/clock_check.hpp"
 
 namespace cadmus::run {
 namespace {
@@ -327,6 +328,7 @@ std::optional<ResolvedScenario> Resolver::run() {
     noise.stream = 1'000'000 + static_cast<std::uint64_t>(s.register_id);
     s.noise = std::make_unique<model::RandomSource>(noise, plant_.sample_time_s());
   }
+  scenario::check_wall_period(spec_.clock, plant_.sample_time_s(), d_);
   if (spec_.duration_s > 0.0) {
     r.duration_steps = std::llround(spec_.duration_s / plant_.sample_time_s());
   }

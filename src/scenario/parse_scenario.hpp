@@ -13,6 +13,12 @@ namespace cadmus::scenario {
 std::optional<ScenarioSpec> parse_scenario(const std::filesystem::path& file,
                                            plantdef::Diagnostics& diagnostics);
 
+// What `cadmus run FILE` was given: a mapping with a `plant:` field is a
+// scenario, any other YAML a plant; a file that is missing or not YAML is
+// neither until its reader says why (the YAML error at its line, or no such file).
+enum class RunFileKind { scenario, plant, unreadable };
+RunFileKind run_file_kind(const std::filesystem::path& file);
+
 // True when the file's top level has a `plant:` field: a scenario, not a plant.
 bool looks_like_scenario(const std::filesystem::path& file);
 

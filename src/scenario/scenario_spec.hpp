@@ -24,6 +24,7 @@ struct ClockSpec {
   ClockMode mode = ClockMode::offline;
   Location where;
   double factor = 1.0;           // scaled: simulated seconds per wall second
+  Location factor_at;            // where `factor` was written, for the wall period's check
   double stall_timeout_s = 2.0;  // lockstep: wall seconds without a complete command set
   double pace = 0.0;  // lockstep: at most this many simulated s per wall s; 0 = no limit
   // lockstep: wall seconds to wait for the first complete command set; 0 = no

@@ -12,5 +12,10 @@ for f in "$folder"/*.yaml; do
   grep -qF -- "$(basename "$f"):$expected" <<<"$out" || {
     echo "FAIL: $f"; echo "  expected: $expected"; echo "  got: $out"; failures=$((failures + 1)); }
 done
+# A scenario that is not there is named as such, not taken for a plant.
+out=$(cd "$folder" && "$cadmus" run no_such_scenario.yaml --check 2>&1) && {
+  echo "FAIL: a missing scenario was accepted"; failures=$((failures + 1)); }
+grep -qF "no_such_scenario.yaml:0:0: cannot open scenario file: no such file" <<<"$out" || {
+  echo "FAIL: missing scenario"; echo "  got: $out"; failures=$((failures + 1)); }
 ((failures == 0)) && echo "bad scenarios: ok"
 exit $((failures > 0))

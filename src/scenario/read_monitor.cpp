@@ -1,0 +1,56 @@
+// `monitor:` true, or {enabled, bind, port, token, rate, start_paused, linger, plots}.
+#include "section_readers.hpp"
+
+namespace cadmus::scenario {
+namespace {
+
+void server(SectionReader& r, const YAML::Node& n, MonitorSpec& m) {
+  if (const auto e = n["enabled"]) m.enabled = r.scalar(e, "monitor enabled").value_or("true") == "true";
+  if (const auto b = n["bind"]) m.bind_address = r.scalar(b, "monitor bind address").value_or("127.0.0.1");
+  if (const auto p = n["port"]) {
+    m.port = static_cast<int>(r.integer(p, "monitor port").value_or(0));
+    if (m.port < 0 || m.port > 65535) r.error(p, "monitor port must be 0 (any free port) to 65535");
+  }
+  if (const auto t = n["token"]) m.token = r.scalar(t, "monitor token").value_or("");
+  if (const auto rate = n["rate"]) m.rate_hz = r.number(rate, "monitor rate").value_or(30.0);
+  if (const auto p = n["start_paused"]) m.start_paused = r.scalar(p, "start_paused").value_or("false") == "true";
+  if (const auto l = n["linger"]) {
+    if (const auto v = r.number(l, "monitor linger")) {
+      m.linger_s = *v;
+      r.seconds_in_range(l, "linger", *v);
+    }
+  }
+}
+
+// `plots: [[signal], [error_az, error_el]]`: what the page plots when it opens.
+void plots(SectionReader& r, const YAML::Node& p, MonitorSpec& m) {
+  if (!p.IsSequence() || p.size() == 0 || p.size() > 4) {
+    return r.error(p, "monitor plots must be a list of 1 to 4 plots, each a list of names: [[signal], [error_az, error_el]]");
+  }
+  for (const auto& plot : p) {
+    if (!plot.IsSequence() || plot.size() == 0) {
+      r.error(plot, "a monitor plot must be a list of names: [error_az, error_el]");
+      continue;
+    }
+    m.plots.emplace_back();
+    for (const auto& name : plot) {
+      if (auto ref = r.variable(name, "a plotted variable")) m.plots.back().push_back(*ref);
+    }
+  }
+}
+
+}  // namespace
+
+void read_monitor(SectionReader& r, const YAML::Node& n, MonitorSpec& m) {
+  if (n.IsScalar()) {  // `monitor: true`
+    m.enabled = r.scalar(n, "monitor").value_or("false") == "true";
+    return;
+  }
+  if (!r.expect_map(n, "monitor")) return;
+  r.check_keys(n, "monitor", "monitor");
+  m.enabled = true;
+  server(r, n, m);
+  if (const auto p = n["plots"]) plots(r, p, m);
+}
+
+}  // namespace cadmus::scenario
