@@ -43,7 +43,7 @@ target_include_directories(test_executive_no_allocation PRIVATE ${PROJECT_SOURCE
 # library's internal headers (src/) on its include path.
 file(GLOB area_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/model/test_*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/unit/emulate/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/link/test_*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/unit/run/test_*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/unit/run/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/scenario/test_*.cpp)
 foreach(source ${area_tests})
   get_filename_component(name ${source} NAME_WE)
   cadmus_test(${name} unit ${source})
