@@ -111,7 +111,9 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
-      if (cadmus::is_scenario_file(run.file)) {
+      // A file that is missing or not YAML is read as the scenario it was meant to be
+      // (its error at its line), unless --offline says it is a plant.
+      if (cadmus::scenario_named_plant(run.file) || (!offline && cadmus::is_scenario_file(run.file))) {
         cadmus::app::ScenarioRunOptions o;
         o.file = run.file;
         o.duration_s = run.duration_s;

@@ -32,9 +32,7 @@ run::ExecutiveOptions executive_options(Session::Impl& s) {
 }  // namespace
 
 bool is_scenario_file(const fs::path& file) {
-  std::error_code ec;
-  if (!fs::is_regular_file(file, ec)) return true;  // opening it says what is wrong
-  return scenario::looks_like_scenario(file) || !scenario::is_yaml_map(file);
+  return scenario::run_file_kind(file) != scenario::RunFileKind::plant;  // an unreadable one says why when opened
 }
 
 bool scenario_named_plant(const fs::path& file) { return scenario::looks_like_scenario(file); }
