@@ -30,6 +30,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 find_package(ZLIB REQUIRED)
 target_link_libraries(cadmus_core PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
+# The Modbus TCP and RTU links frame their requests with libmodbus.
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET GLOBAL libmodbus)
+target_link_libraries(cadmus_core PRIVATE PkgConfig::MODBUS)
 # Generated plants are compiled against the public headers where they are.
 target_compile_definitions(cadmus_core PRIVATE CADMUS_INCLUDE_DIR="${PROJECT_SOURCE_DIR}/include"
   CADMUS_LIBRARY_DIR="$<TARGET_FILE_DIR:cadmus_core>"

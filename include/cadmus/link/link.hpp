@@ -62,6 +62,9 @@ class Link {
   // "serial /dev/pts/3 115200 8N1", "udp 127.0.0.1:5600".
   [[nodiscard]] virtual std::string describe() const = 0;
 
+  // Protocol-specific counts for the run summary, one line ("" when counters() says it all).
+  [[nodiscard]] virtual std::string counters_text() const { return {}; }
+
   // The local port a network link listens on (the ephemeral one when 0 was asked for);
   // 0 for a link without one.
   [[nodiscard]] virtual int port() const noexcept { return 0; }
