@@ -1,6 +1,7 @@
 add_executable(cadmus main.cpp demo_spindle.cpp generate_cutting_forces.cpp
   plant_commands.cpp
   scenario_command.cpp
+  modbus_settings.cpp
   export_command.cpp
   grade_command.cpp)
 target_link_libraries(cadmus PRIVATE cadmus_core cadmus_warnings fmt::fmt CLI11::CLI11)

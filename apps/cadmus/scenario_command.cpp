@@ -18,6 +18,7 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/link/link.hpp"
+#include "cadmus/link/modbus_link.hpp"
 #include "cadmus/link/register_map.hpp"
 #include "cadmus/link/serial_link.hpp"
 #include "cadmus/link/udp_link.hpp"
@@ -27,6 +28,7 @@
 #include "cadmus/plant/plant.hpp"
 #include "cadmus/record/log_recorder.hpp"
 #include "export_command.hpp"
+#include "modbus_settings.hpp"
 #include "plant_commands.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
@@ -146,6 +148,20 @@ OpenLink open_link(const ScenarioSpec& s, link::RegisterMap& map) {
     out.link = link::open_udp(udp, map, lockstep);
     out.port = out.link->port();
     out.device = s.link.bind_address;
+  } else if (s.link.transport == scenario::Transport::modbus_tcp) {
+    out.link = link::open_modbus_tcp(modbus_tcp_settings(s.link, time_scale), map, lockstep);
+    out.port = out.link->port();
+    out.device = s.link.bind_address;
+  } else if (s.link.transport == scenario::Transport::modbus_rtu) {
+    const auto rtu = modbus_rtu_settings(s.link, time_scale);
+    if (s.link.device == "pty") {
+      out.pty = open_pty();
+      out.device = out.pty->slave_path;
+      out.link = link::open_modbus_rtu_fd(out.pty->master, rtu, map, lockstep);
+    } else {
+      out.device = s.link.device;
+      out.link = link::open_modbus_rtu(rtu, map, lockstep);
+    }
   }
   return out;
 }
@@ -153,7 +169,7 @@ OpenLink open_link(const ScenarioSpec& s, link::RegisterMap& map) {
 void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::ResolvedScenario& r,
                    const run::RunResult& result, const std::string& link_name,
                    const std::optional<link::Link::Counters>& link_counters,
-                   const link::RegisterMap* map) {
+                   const std::string& link_detail, const link::RegisterMap* map) {
   fmt::print("run {}{}{}\n", to_string(result.status), result.reason.empty() ? "" : ": ",
              result.reason);
   fmt::print("  {} steps of {} s = {:.6g} s simulated in {:.3f} s wall (real-time factor {:.3g})\n",
@@ -181,6 +197,7 @@ void print_summary(const ScenarioSpec& s, const plant::Plant& p, const run::Reso
                "{} malformed datagrams, {} retries answered\n",
                link_name, k.bytes_in, k.bytes_out, k.garbage_bytes, k.truncated_writes,
                k.malformed_datagrams, k.retries_answered);
+    if (!link_detail.empty()) fmt::print("  link {}: {}\n", link_name, link_detail);
   }
   if (map) {
     const auto& k = map->counters();
@@ -347,7 +364,9 @@ int run_scenario_command(const ScenarioRunOptions& options) {
              spec->seed, link.link ? ", link " + link.link->describe() : "");
   if (link.link && spec->clock.mode == scenario::ClockMode::lockstep && !controller) {
     fmt::print("waiting for the controller's first commands on {}{}\n",
-               spec->link.transport == scenario::Transport::udp ? fmt::format("UDP port {}", link.port) : link.device,
+               spec->link.transport == scenario::Transport::udp          ? fmt::format("UDP port {}", link.port)
+               : spec->link.transport == scenario::Transport::modbus_tcp ? fmt::format("Modbus TCP port {}", link.port)
+                                                                         : link.device,
                spec->clock.start_timeout_s > 0.0 ? fmt::format(" (for {:g} s)", spec->clock.start_timeout_s)
                                                  : " (Ctrl-C ends the run)");
   }
@@ -365,10 +384,15 @@ int run_scenario_command(const ScenarioRunOptions& options) {
   result.warnings = warnings;
   const auto link_counters = link.link ? std::optional(link.link->counters()) : std::nullopt;
   const std::string link_name = link.link ? link.link->describe() : "";
-  // A UDP controller learns the run's end from the status of its next reply:
-  // keep answering (finished or stalled, no more steps) until it exits. A
+  const std::string link_detail = link.link ? link.link->counters_text() : "";
+  // A UDP controller learns the run's end from the status of its next reply,
+  // a Modbus master from the exception 04 its next write gets: keep answering
+  // (no more steps) until it exits. A
   // serial one learns it when the line hangs up: close the link at once.
-  if (controller && link.link && spec->link.transport == scenario::Transport::udp) {
+  const bool answers_after_end = spec->link.transport == scenario::Transport::udp ||
+                                 spec->link.transport == scenario::Transport::modbus_tcp ||
+                                 spec->link.transport == scenario::Transport::modbus_rtu;
+  if (controller && link.link && answers_after_end) {
     const auto end = std::chrono::steady_clock::now() +
                      std::chrono::duration<double>(spec->controller->exit_timeout_s);
     while (controller->running() && std::chrono::steady_clock::now() < end) {
@@ -381,7 +405,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     fmt::print("controller {}: {}\n", controller->program(),
                controller->finish(spec->controller->exit_timeout_s));
   }
-  print_summary(*spec, *plant, *resolved, result, link_name, link_counters, map.get());
+  print_summary(*spec, *plant, *resolved, result, link_name, link_counters, link_detail, map.get());
   if (log) {
     fmt::print("  recorded {} steps to {} ({} lost)\n", log->written(), log_path.string(), log->lost());
     if (log->failed()) fmt::print("  recording failed: {}\n", log->failure());

@@ -29,6 +29,7 @@ class Parser : private YamlReader {
   void overrides(const YAML::Node& n, const std::string& what, std::vector<Override>& out);
   void clock(const YAML::Node& n, ClockSpec& c);
   void link(const YAML::Node& n, LinkSpec& l);
+  void modbus_link(const YAML::Node& n, LinkSpec& l);
   void registers(const YAML::Node& n, LinkSpec& l);
   std::optional<RegisterBinding> register_binding(const YAML::Node& key, const YAML::Node& value);
   void pwm_line(const YAML::Node& n, const std::string& context, link::RegisterSpec& spec);
@@ -167,15 +168,18 @@ void Parser::link(const YAML::Node& n, LinkSpec& l) {
   l.where = at(n);
   if (!expect_map(n, "link")) return;
   check_fields(n, {"transport", "device", "baud", "parity", "data_bits", "stop_bits", "bind",
-                   "port", "inter_byte_timeout"},
+                   "port", "inter_byte_timeout", "unit", "word_order", "max_masters"},
                "link");
   if (const auto t = n["transport"]) {
     choose<Transport>(t, "transport",
-                      {{"serial", Transport::serial}, {"udp", Transport::udp}, {"none", Transport::none}},
+                      {{"serial", Transport::serial}, {"udp", Transport::udp},
+                       {"modbus_tcp", Transport::modbus_tcp}, {"modbus_rtu", Transport::modbus_rtu},
+                       {"none", Transport::none}},
                       l.transport);
   } else {
-    error(n, "link needs 'transport': serial, udp or none");
+    error(n, "link needs 'transport': serial, udp, modbus_tcp, modbus_rtu or none");
   }
+  modbus_link(n, l);
   if (const auto d = n["device"]) l.device = scalar(d, "serial device").value_or("");
   if (const auto b = n["baud"]) l.baud = static_cast<int>(integer(b, "baud").value_or(115200));
   if (const auto p = n["parity"]) {
@@ -192,8 +196,28 @@ void Parser::link(const YAML::Node& n, LinkSpec& l) {
   if (const auto t = n["inter_byte_timeout"]) {
     l.inter_byte_timeout_s = number(t, "inter-byte timeout").value_or(0.05);
   }
-  if (l.transport == Transport::serial && l.device.empty()) {
+  if ((l.transport == Transport::serial || l.transport == Transport::modbus_rtu) && l.device.empty()) {
     error(n, "a serial link needs 'device': a path such as /dev/ttyUSB0, or pty");
+  }
+}
+
+// The Modbus keys (docs/scenario-format.md "link"): a server listens on 1502 unless told.
+void Parser::modbus_link(const YAML::Node& n, LinkSpec& l) {
+  const bool tcp = l.transport == Transport::modbus_tcp, rtu = l.transport == Transport::modbus_rtu;
+  if (tcp && !n["port"]) l.port = 1502;
+  if (const auto u = n["unit"]) {
+    l.unit = static_cast<int>(integer(u, "unit").value_or(1));
+    if (!rtu) error(u, "'unit' applies to transport modbus_rtu only (a TCP server answers any unit)");
+    else if (l.unit < 1 || l.unit > 247) error(u, "unit must be a slave address 1 to 247");
+  }
+  if (const auto w = n["word_order"]) {
+    choose<bool>(w, "word order", {{"high_first", false}, {"low_first", true}}, l.low_word_first);
+    if (!tcp && !rtu) error(w, "'word_order' applies to the modbus transports only");
+  }
+  if (const auto m = n["max_masters"]) {
+    l.max_masters = static_cast<int>(integer(m, "max_masters").value_or(4));
+    if (!tcp) error(m, "'max_masters' applies to transport modbus_tcp only");
+    else if (l.max_masters < 1 || l.max_masters > 32) error(m, "max_masters must be 1 to 32");
   }
 }
 
@@ -715,7 +739,7 @@ void Parser::parse(const YAML::Node& root, ScenarioSpec& s) {
   if (const auto n = root["solver"]) solver(n, s.solver);
   if (const auto n = root["score"]) score(n, s.score);
   if (!s.link.registers.empty() && s.link.transport == Transport::none) {
-    error(root["registers"], "registers need a link: add link: {transport: serial or udp, ...}");
+    error(root["registers"], "registers need a link: add link: {transport: serial, udp, modbus_tcp or modbus_rtu, ...}");
   }
   if (s.clock.mode == ClockMode::lockstep && s.link.transport == Transport::none) {
     error(root["clock"] ? root["clock"] : root,

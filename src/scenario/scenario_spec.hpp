@@ -52,7 +52,7 @@ struct RegisterBinding {
   Location where;
 };
 
-enum class Transport { none, serial, udp };
+enum class Transport { none, serial, udp, modbus_tcp, modbus_rtu };
 
 struct LinkSpec {
   Transport transport = Transport::none;
@@ -65,6 +65,9 @@ struct LinkSpec {
   std::string bind_address = "127.0.0.1";  // udp
   int port = 5600;                         // udp; 0: any free port
   double inter_byte_timeout_s = 0.05;      // serial; in simulated time when scaled
+  int unit = 1;                            // modbus_rtu: the slave address
+  bool low_word_first = false;             // modbus: word_order low_first
+  int max_masters = 4;                     // modbus_tcp: connections at once
   std::vector<RegisterBinding> registers;
 };
 
