@@ -15,12 +15,14 @@ master nobody on this project wrote:
   modbus_pi_master.py --master mbpoll --rtu /dev/pts/3 --baud 115200 --unit 1
 
 It ends, with status 0, when a write is answered with exception 04: the run is over.
+With --cycles N it falls silent after N cycles, still connected, as a hung PLC would.
 """
 import argparse
 import os
 import re
 import subprocess
 import sys
+import time
 
 RUN_OVER = 4  # the exception Cadmus answers a write with once the run has ended
 
@@ -161,13 +163,16 @@ def main():
     parser.add_argument("--baud", type=int, default=115200)
     parser.add_argument("--unit", type=int, default=1)
     parser.add_argument("--config", default=os.path.join(here, "spindle_pid.conf"))
+    parser.add_argument("--cycles", type=int, default=0,
+                        help="after this many cycles fall silent, connected, as a hung PLC (0: never)")
     args = parser.parse_args()
     law = PiLaw(args.config)
     master = PymodbusMaster(args) if args.master == "pymodbus" else MbpollMaster(args)
     try:
-        while True:
+        while not args.cycles or law.cycle < args.cycles:
             speed = master.read_input(law.sensor_register)
             master.write_holding(law.command_register, law.command(speed))
+        time.sleep(60)  # silent until the run, stalled, ends and stops this process
     except RunOver:
         print("modbus_pi_master: run over after %d cycles" % law.cycle)
     finally:

@@ -12,5 +12,6 @@ registers:
 disturbances:
   load_torque: {source: pulse, amplitude: 10, period: 0.25, duty: 0.4, start: 3}
 duration: 0.2
+record: {file: spindle_modbus_tcp_mbpoll.csv}
 controller:
   command: [/usr/bin/python3, ../../scenarios/spindle/modbus_pi_master.py, --master, mbpoll, --tcp, "127.0.0.1:{port}"]
