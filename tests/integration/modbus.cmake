@@ -5,3 +5,5 @@ target_include_directories(test_modbus_runs PRIVATE ${PROJECT_SOURCE_DIR}/src ${
 target_link_libraries(test_modbus_runs PRIVATE cadmus_fw)
 target_compile_definitions(test_modbus_runs PRIVATE CADMUS_EXE="$<TARGET_FILE:cadmus>")
 add_dependencies(test_modbus_runs cadmus)
+# The link tests talk to the links through libmodbus's own client.
+target_link_libraries(test_modbus_link PRIVATE PkgConfig::MODBUS)

@@ -53,7 +53,9 @@ struct ModbusCounters {
   std::uint64_t oversized_requests = 0;  // longer than a Modbus frame may be (answered 03)
   std::uint64_t bad_crc = 0;             // RTU: frames dropped, as the standard says, unanswered
   std::uint64_t malformed_frames = 0;    // truncated, inconsistent header: dropped
-  std::uint64_t other_unit = 0;          // RTU: frames for another slave address, ignored
+  // RTU: frames for another slave address, and the frame after each (on a bus, that slave's
+  // reply), ignored
+  std::uint64_t other_unit = 0;
   std::uint64_t broadcasts = 0;          // RTU: unit 0 requests, applied without a reply
   std::uint64_t connections = 0;         // TCP: masters accepted
   std::uint64_t disconnections = 0;      // TCP: masters that closed (or were closed)
