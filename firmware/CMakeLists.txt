@@ -51,6 +51,14 @@ target_link_libraries(cadmus_cnc_axis_controller PRIVATE cadmus_fw_linux cadmus_
 set_target_properties(cadmus_cnc_axis_controller PROPERTIES C_STANDARD 99
   C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
 
+# A PLC-shaped Modbus master on libmodbus (docs/wiring.md "A PLC over Modbus").
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FW_MODBUS REQUIRED IMPORTED_TARGET libmodbus)
+add_executable(cadmus_modbus_plc_master examples/modbus_plc_master.c)
+target_link_libraries(cadmus_modbus_plc_master PRIVATE cadmus_fw PkgConfig::FW_MODBUS cadmus_warnings)
+set_target_properties(cadmus_modbus_plc_master PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON
+  C_EXTENSIONS OFF)
+
 # Tests. The top level includes CTest after this directory, so testing is enabled here
 # too; BUILD_TESTING=OFF (from the cache or the command line) turns them off.
 if(NOT DEFINED BUILD_TESTING OR BUILD_TESTING)

@@ -19,6 +19,8 @@ packages=(
   nlohmann-json3-dev                      # the monitor's JSON (header-only)
   nodejs                                  # the monitor UI's build (npm comes with this image's nodejs)
   chromium                                # browser tests of the monitor UI (headless)
+  libmodbus-dev                           # the Modbus TCP and RTU links
+  mbpoll python3-pymodbus python3-serial-asyncio  # Modbus masters the tests drive the plant with
 )
 
 missing=()

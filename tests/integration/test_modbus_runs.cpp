@@ -63,6 +63,9 @@ void expect_equal_to_in_process(const fs::path& scenario, const std::string& nam
   ASSERT_EQ(got.size(), expected.size()) << name << "\n" << output;
   for (std::size_t i = 0; i < expected.size(); ++i)
     ASSERT_EQ(got[i], expected[i]) << name << " differs at line " << i + 1;
+}
+
+void expect_master_saw_the_end(const std::string& output, std::size_t steps) {
   EXPECT_NE(output.find("modbus_pi_master: run over after " + std::to_string(steps + 1) + " cycles"),
             std::string::npos)
       << output;
@@ -78,8 +81,10 @@ class ModbusRuns : public ::testing::Test {
 TEST_F(ModbusRuns, PymodbusClosesTheLoopOverTcpAndRtuExactlyAsInProcess) {
   std::string output;
   expect_equal_to_in_process(spindle / "scenario_modbus_tcp.yaml", "pymodbus_tcp", 1.0, 1000, output);
+  expect_master_saw_the_end(output, 1000);
   EXPECT_TRUE(has(output, "2000 requests, 2000 replies; exceptions: 0 illegal function")) << output;
   expect_equal_to_in_process(spindle / "scenario_modbus_rtu.yaml", "pymodbus_rtu", 1.0, 1000, output);
+  expect_master_saw_the_end(output, 1000);
   EXPECT_TRUE(has(output, "dropped: 0 bad CRC, 0 malformed")) << output;
 }
 
@@ -89,8 +94,19 @@ TEST_F(ModbusRuns, MbpollClosesTheLoopOverTcpAndRtuOneProcessPerRequest) {
   // Each mbpoll is a new connection: 400 requests, 400 masters come and gone.
   EXPECT_TRUE(has(output, "400 requests, 400 replies")) << output;
   EXPECT_TRUE(has(output, "masters: 400 connected")) << output;
+  expect_master_saw_the_end(output, 200);
   expect_equal_to_in_process(test_scenarios / "spindle_modbus_rtu_mbpoll.yaml", "mbpoll_rtu", 0.0, 200, output);
   EXPECT_TRUE(has(output, "unit 7")) << output;
+  expect_master_saw_the_end(output, 200);
+}
+
+// firmware/examples/modbus_plc_master.c: the reference law in a PLC-shaped scan on libmodbus.
+TEST_F(ModbusRuns, TheCExamplePlcMasterClosesTheLoopOverTcpAndRtuExactlyAsInProcess) {
+  std::string output;
+  expect_equal_to_in_process(spindle / "scenario_modbus_plc.yaml", "plc_tcp", 1.0, 1000, output);
+  EXPECT_TRUE(has(output, "run over after 1000 scans")) << output;
+  expect_equal_to_in_process(test_scenarios / "spindle_modbus_rtu_plc.yaml", "plc_rtu", 0.5, 500, output);
+  EXPECT_TRUE(has(output, "run over after 500 scans")) << output;
 }
 
 TEST_F(ModbusRuns, MalformedRequestsAreAnsweredPerTheStandardCountedAndTheRunGoesOn) {
