@@ -39,6 +39,21 @@ add_custom_target(bench_links
   USES_TERMINAL
   COMMENT "Benchmarking lockstep steps per second over UDP and a pty")
 
+# Lockstep cycles per second over Modbus TCP and RTU on a pty against a raw libmodbus
+# master/slave ping-pong of the same requests (bench/run_modbus.sh; BENCHMARKS.md "Modbus").
+add_executable(cadmus_bench_modbus bench_modbus.cpp modbus_lockstep.cpp modbus_raw_pingpong.cpp)
+target_include_directories(cadmus_bench_modbus PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cadmus_bench_modbus PRIVATE cadmus_core cadmus_fw PkgConfig::MODBUS Threads::Threads
+  cadmus_warnings)
+target_compile_definitions(cadmus_bench_modbus PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_custom_target(bench_modbus
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_modbus.sh $<TARGET_FILE:cadmus_bench_modbus>
+          ${CMAKE_CURRENT_BINARY_DIR}/modbus.json
+  DEPENDS cadmus_bench_modbus
+  USES_TERMINAL
+  COMMENT "Benchmarking lockstep cycles per second over Modbus TCP and RTU")
+
 # Wake-up latency of a real-time run of the CNC plant against cyclictest (bench/run_realtime.sh;
 # needs root for SCHED_FIFO and Debian's rt-tests). About 4.5 minutes.
 add_custom_target(bench_realtime
