@@ -24,6 +24,7 @@ namespace {
 
 constexpr int mbap_bytes = 7;
 constexpr int most_masters = 32;
+constexpr int max_rounds_past_deadline = 8;
 
 [[noreturn]] void fail(const ModbusTcpSettings& s, const std::string& why) {
   throw Error(ErrorCode::invalid_argument,
@@ -98,9 +99,15 @@ class ModbusTcpLink final : public ModbusLink {
   PollResult poll(std::chrono::nanoseconds timeout) noexcept override {
     if (session_.held()) return PollResult::step_requested;
     const auto until = deadline_after(timeout);
+    // Past the deadline, requests already waiting are still served, a bounded number of rounds:
+    // a realtime run polls with no timeout once a period, and a master that sent a request
+    // just before should not wait a whole period more.
+    int past_deadline = 0;
     for (;;) {
-      if (wait(until) && serve_ready()) return PollResult::step_requested;
-      if (LinkClock::now() >= until) return PollResult::idle;
+      const bool ready = wait(until);
+      if (ready && serve_ready()) return PollResult::step_requested;
+      if (LinkClock::now() >= until && (!ready || ++past_deadline > max_rounds_past_deadline))
+        return PollResult::idle;
     }
   }
 

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -123,6 +124,26 @@ TEST_F(ModbusRuns, MalformedRequestsAreAnsweredPerTheStandardCountedAndTheRunGoe
   EXPECT_TRUE(has(output, "modbus_fault_master: every answer as the standard says")) << output;
   EXPECT_TRUE(has(output, standard)) << output;
   EXPECT_TRUE(has(output, "dropped: 1 bad CRC, 0 malformed, 0 for another unit")) << output;
+}
+
+// Realtime: the plant's clock, not the master, sets the steps; the master's writes still act.
+TEST_F(ModbusRuns, InARealtimeRunTheMasterPollsAtItsOwnRate) {
+  std::string output;
+  ASSERT_EQ(cadmus_run(test_scenarios / "spindle_modbus_tcp_realtime.yaml", work_dir / "realtime.csv", "", output), 0)
+      << output;
+  EXPECT_TRUE(has(output, "3000 steps of 0.001 s")) << output;
+  EXPECT_TRUE(has(output, "modbus_pi_master: run over after")) << output;
+  const auto rows = lines_of(work_dir / "realtime.csv");
+  ASSERT_EQ(rows.size(), 3002u);
+  // Columns: time_s, theta, omega, torque_command, ...: the master's torque reached the plant.
+  std::set<std::string> torques;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    std::istringstream row(rows[i]);
+    std::string cell;
+    for (int c = 0; c < 4; ++c) std::getline(row, cell, ',');
+    torques.insert(cell);
+  }
+  EXPECT_GT(torques.size(), 2u) << "the torque command changed as the master wrote it";
 }
 
 TEST_F(ModbusRuns, ASilentMasterEndsTheLockstepRunAsStalledWithTheRecordingComplete) {
