@@ -24,7 +24,7 @@ for placement in ${PLACEMENTS:-split same}; do
   out=${json%.json}_$placement.json
   echo
   echo "=== placement $placement (load average $(cut -d' ' -f1-3 /proc/loadavg))"
-  timeout 900 "$binary" --repetitions "${REPETITIONS:-7}" --steps "${STEPS:-10000}" \
+  timeout 1800 "$binary" --repetitions "${REPETITIONS:-7}" --steps "${STEPS:-10000}" \
     --placement "$placement" --json "$out" "$@"
   echo "JSON: $out"
 done
