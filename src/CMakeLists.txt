@@ -7,6 +7,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 find_package(ZLIB REQUIRED)
+# The Modbus TCP and RTU links frame their requests with libmodbus.
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET GLOBAL libmodbus)
 
 set(cadmus_include ${PROJECT_SOURCE_DIR}/include/cadmus)
 
@@ -77,7 +79,7 @@ cadmus_layer(emulate SOURCES ${emulate_sources} PUBLIC_HEADERS emulate DEPENDS c
 
 # link: register map, Protoc16 over a serial line, UDP framing.
 sources_of(link_sources link/*.cpp)
-cadmus_layer(link SOURCES ${link_sources} PUBLIC_HEADERS link DEPENDS emulate LIBS fmt::fmt)
+cadmus_layer(link SOURCES ${link_sources} PUBLIC_HEADERS link DEPENDS emulate LIBS fmt::fmt PkgConfig::MODBUS)
 
 # record: the record sink interface, the binary log, its exports.
 sources_of(record_sources record/*.cpp)

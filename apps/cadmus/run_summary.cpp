@@ -46,6 +46,7 @@ std::string counters(const run::RunReport& r) {
                        "{} malformed datagrams, {} retries answered\n",
                        r.link_name, k.bytes_in, k.bytes_out, k.garbage_bytes, k.truncated_writes,
                        k.malformed_datagrams, k.retries_answered);
+    if (!r.link_detail.empty()) out += fmt::format("  link {}: {}\n", r.link_name, r.link_detail);
   }
   if (r.registers) {
     const auto& k = *r.registers;

@@ -66,8 +66,7 @@ void announce(const Session& session, const ScenarioRunOptions& o) {
              session.link_description().empty() ? "" : ", link " + session.link_description());
   if (!link.empty() && r.clock == "lockstep" && !session.starts_controller()) {
     const double timeout = session.start_timeout_s();
-    fmt::print("waiting for the controller's first commands on {}{}\n",
-               session.link_port() > 0 ? fmt::format("UDP port {}", session.link_port()) : link,
+    fmt::print("waiting for the controller's first commands on {}{}\n", session.connect_to(),
                timeout > 0.0 ? fmt::format(" (for {:g} s)", timeout) : " (Ctrl-C ends the run)");
   }
   std::fflush(stdout);

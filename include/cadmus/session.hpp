@@ -105,6 +105,8 @@ class Session {
   [[nodiscard]] std::string controller_device() const;  // the pty slave, the serial device, the UDP address
   [[nodiscard]] int link_port() const noexcept;         // UDP: the bound port; 0 otherwise
   [[nodiscard]] std::string link_description() const;   // "serial /dev/pts/3 ...", "" without a link
+  // Where a controller started by hand connects: "UDP port 5600", "Modbus TCP port 1502", a device.
+  [[nodiscard]] std::string connect_to() const;
   [[nodiscard]] bool starts_controller() const noexcept;  // the scenario names a controller program
   // Lockstep: how long the first commands are waited for (0: no limit).
   [[nodiscard]] double start_timeout_s() const noexcept;

@@ -8,7 +8,9 @@ namespace cadmus::scenario::format {
 namespace {
 
 const std::vector<std::string_view> pulse{"pulse"}, random{"random"}, recorded{"float32", "csv"},
-    csv{"csv"}, gcode{"gcode"}, with_file{"float32", "csv", "gcode"}, serial{"serial"}, udp{"udp"},
+    csv{"csv"}, gcode{"gcode"}, with_file{"float32", "csv", "gcode"}, serial{"serial", "modbus_rtu"},
+    udp{"udp", "modbus_tcp"}, modbus{"modbus_tcp", "modbus_rtu"}, rtu{"modbus_rtu"}, tcp{"modbus_tcp"},
+    byte_streams{"serial", "modbus_rtu", "modbus_tcp"},
     lockstep{"lockstep"}, clocked{"realtime", "scaled"};
 
 std::vector<Section> make_sections() {
@@ -45,17 +47,22 @@ std::vector<Section> make_sections() {
         {"overrun", "choice", "skip", {"skip", "catch_up"}, "what follows a step that ends after its deadline",
          clocked}}},
       {"link",
-       {{"transport", "choice", "", {"serial", "udp", "none"}, "Protoc16 on a serial line, UDP, or none; required",
-         {}},
+       {{"transport", "choice", "", {"serial", "udp", "modbus_tcp", "modbus_rtu", "none"},
+         "Protoc16 on a serial line, UDP, a Modbus TCP server, a Modbus RTU slave, or none; required", {}},
         {"device", "text", "", {}, "the device path, or pty for a pty pair Cadmus makes; required", serial},
         {"baud", "whole number", "115200", {}, "line speed", serial},
         {"parity", "choice", "none", {"none", "even", "odd", "N", "E", "O"}, "line parity", serial},
         {"data_bits", "whole number", "8", {}, "bits per character", serial},
         {"stop_bits", "whole number", "1", {}, "stop bits", serial},
         {"bind", "text", "127.0.0.1", {}, "the address to listen on", udp},
-        {"port", "whole number", "5600", {}, "the port to listen on; 0: any free port, printed", udp},
-        {"inter_byte_timeout", "seconds", "0.05", {}, "a write whose bytes stop arriving this long is dropped",
-         serial}}},
+        {"port", "whole number", "5600", {}, "the port to listen on (modbus_tcp: 1502); 0: any free port, printed",
+         udp},
+        {"inter_byte_timeout", "seconds", "0.05", {}, "a write or frame whose bytes stop arriving this long is dropped",
+         byte_streams},
+        {"unit", "whole number", "1", {}, "the Modbus slave address, 1 to 247", rtu},
+        {"word_order", "choice", "high_first", {"high_first", "low_first"},
+         "which Modbus register carries the high half of a float32", modbus},
+        {"max_masters", "whole number", "4", {}, "Modbus TCP connections served at once, 1 to 32", tcp}}},
       {"register",
        {{"direction", "choice", "", {"command", "sensor"}, "who writes it: the controller, or the plant; required",
          {}},

@@ -7,10 +7,34 @@ namespace {
 void transport(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
   if (const auto t = n["transport"]) {
     r.choose<Transport>(t, "transport",
-                        {{"serial", Transport::serial}, {"udp", Transport::udp}, {"none", Transport::none}},
+                        {{"serial", Transport::serial},
+                         {"udp", Transport::udp},
+                         {"modbus_tcp", Transport::modbus_tcp},
+                         {"modbus_rtu", Transport::modbus_rtu},
+                         {"none", Transport::none}},
                         l.transport);
   } else {
-    r.error(n, "link needs 'transport': serial, udp or none");
+    r.error(n, "link needs 'transport': serial, udp, modbus_tcp, modbus_rtu or none");
+  }
+}
+
+// The Modbus keys: a TCP server listens on 1502 unless told; each key belongs to its transport.
+void modbus_settings(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
+  const bool tcp = l.transport == Transport::modbus_tcp, rtu = l.transport == Transport::modbus_rtu;
+  if (tcp && !n["port"]) l.port = 1502;
+  if (const auto u = n["unit"]) {
+    l.unit = static_cast<int>(r.integer(u, "unit").value_or(1));
+    if (!rtu) r.error(u, "'unit' applies to transport modbus_rtu only (a TCP server answers any unit)");
+    else if (l.unit < 1 || l.unit > 247) r.error(u, "unit must be a slave address 1 to 247");
+  }
+  if (const auto w = n["word_order"]) {
+    r.choose<bool>(w, "word order", {{"high_first", false}, {"low_first", true}}, l.low_word_first);
+    if (!tcp && !rtu) r.error(w, "'word_order' applies to the modbus transports only");
+  }
+  if (const auto m = n["max_masters"]) {
+    l.max_masters = static_cast<int>(r.integer(m, "max_masters").value_or(4));
+    if (!tcp) r.error(m, "'max_masters' applies to transport modbus_tcp only");
+    else if (l.max_masters < 1 || l.max_masters > 32) r.error(m, "max_masters must be 1 to 32");
   }
 }
 
@@ -40,6 +64,7 @@ void read_link(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
   if (!r.expect_map(n, "link")) return;
   r.check_keys(n, "link", "link");
   transport(r, n, l);
+  modbus_settings(r, n, l);
   line_settings(r, n, l);
   socket_settings(r, n, l);
   if (const auto t = n["inter_byte_timeout"]) {
@@ -48,7 +73,7 @@ void read_link(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
       r.seconds_in_range(t, "inter_byte_timeout", *v);
     }
   }
-  if (l.transport == Transport::serial && l.device.empty()) {
+  if ((l.transport == Transport::serial || l.transport == Transport::modbus_rtu) && l.device.empty()) {
     r.error(n, "a serial link needs 'device': a path such as /dev/ttyUSB0, or pty");
   }
 }

@@ -52,7 +52,7 @@ void check_across(SectionReader& r, const YAML::Node& root, const ScenarioSpec& 
                   "may end on its controller alone)");
   }
   if (!s.link.registers.empty() && s.link.transport == Transport::none) {
-    r.error(root["registers"], "registers need a link: add link: {transport: serial or udp, ...}");
+    r.error(root["registers"], "registers need a link: add link: {transport: serial, udp, modbus_tcp or modbus_rtu, ...}");
   }
   if (s.clock.mode == ClockMode::lockstep && s.link.transport == Transport::none) {
     r.error(root["clock"] ? root["clock"] : root, "a lockstep clock needs a link: the controller is the timing master");

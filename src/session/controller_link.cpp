@@ -8,8 +8,10 @@
 #include <cstring>
 
 #include "cadmus/error.hpp"
+#include "cadmus/link/modbus_link.hpp"
 #include "cadmus/link/serial_link.hpp"
 #include "cadmus/link/udp_link.hpp"
+#include "modbus_settings.hpp"
 
 namespace cadmus {
 namespace {
@@ -26,9 +28,12 @@ std::unique_ptr<PtyPair> open_pty() {
   return p;
 }
 
+// A scaled clock runs the inter-byte timeout in simulated time.
+double time_scale(const scenario::ScenarioSpec& s) {
+  return s.clock.mode == scenario::ClockMode::scaled ? 1.0 / s.clock.factor : 1.0;
+}
+
 link::SerialSettings serial_settings(const scenario::ScenarioSpec& s) {
-  // A scaled clock runs the inter-byte timeout in simulated time.
-  const double time_scale = s.clock.mode == scenario::ClockMode::scaled ? 1.0 / s.clock.factor : 1.0;
   link::SerialSettings serial;
   serial.device = s.link.device;
   serial.baud = s.link.baud;
@@ -36,7 +41,7 @@ link::SerialSettings serial_settings(const scenario::ScenarioSpec& s) {
   serial.data_bits = s.link.data_bits;
   serial.stop_bits = s.link.stop_bits;
   serial.inter_byte_timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(
-      std::chrono::duration<double>(s.link.inter_byte_timeout_s * time_scale));
+      std::chrono::duration<double>(s.link.inter_byte_timeout_s * time_scale(s)));
   return serial;
 }
 
@@ -75,6 +80,24 @@ ControllerLink open_controller_link(const scenario::ScenarioSpec& s, link::Regis
       out.link = link::open_udp(udp, map, lockstep);
       out.port = out.link->port();
       out.device = s.link.bind_address;
+      break;
+    }
+    case scenario::Transport::modbus_tcp: {
+      out.link = link::open_modbus_tcp(modbus_tcp_settings(s.link, time_scale(s)), map, lockstep);
+      out.port = out.link->port();
+      out.device = s.link.bind_address;
+      break;
+    }
+    case scenario::Transport::modbus_rtu: {
+      const auto rtu = modbus_rtu_settings(s.link, time_scale(s));
+      if (s.link.device == "pty") {
+        out.pty = open_pty();
+        out.device = out.pty->slave_path;
+        out.link = link::open_modbus_rtu_fd(out.pty->master, rtu, map, lockstep);
+      } else {
+        out.device = s.link.device;
+        out.link = link::open_modbus_rtu(rtu, map, lockstep);
+      }
       break;
     }
   }

@@ -3,6 +3,8 @@
 // changes between steps, and the end (docs/api.md).
 #include "cadmus/session.hpp"
 
+#include <fmt/core.h>
+
 #include <chrono>
 #include <thread>
 
@@ -96,10 +98,14 @@ void Session::Impl::finish() {
   }
   auto result = executive->finish();
   result.warnings = report.warnings;
-  // A UDP controller learns the run's end from the status of its next reply:
-  // keep answering (finished or stalled, no more steps) until it exits. A
-  // serial one learns it when the line hangs up: close the link at once.
-  if (controller && link.link && spec.link.transport == scenario::Transport::udp) {
+  // A UDP controller learns the run's end from the status of its next reply, a
+  // Modbus master from the exception 04 its next write gets: keep answering (no
+  // more steps) until it exits. A serial one learns it when the line hangs up:
+  // close the link at once.
+  const auto t = spec.link.transport;
+  const bool answers_after_end =
+      t == scenario::Transport::udp || t == scenario::Transport::modbus_tcp || t == scenario::Transport::modbus_rtu;
+  if (controller && link.link && answers_after_end) {
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(spec.controller->exit_timeout_s);
     while (controller->running() && std::chrono::steady_clock::now() < end) {
       link.link->poll(std::chrono::milliseconds(20));
@@ -108,6 +114,7 @@ void Session::Impl::finish() {
   if (link.link) {
     report.link = link.link->counters();
     report.link_name = link.link->describe();
+    report.link_detail = link.link->counters_text();
   }
   if (map) report.registers = map->counters();
   link.close();
@@ -255,6 +262,14 @@ void Session::start() {
 std::string Session::monitor_url() const { return impl_->monitor ? impl_->monitor->url() : std::string(); }
 std::string Session::controller_device() const { return impl_->link.device; }
 int Session::link_port() const noexcept { return impl_->link.port; }
+std::string Session::connect_to() const {
+  switch (impl_->spec.link.transport) {
+    case scenario::Transport::udp: return fmt::format("UDP port {}", impl_->link.port);
+    case scenario::Transport::modbus_tcp: return fmt::format("Modbus TCP port {}", impl_->link.port);
+    default: return impl_->link.device;
+  }
+}
+
 std::string Session::link_description() const {
   return impl_->link.link ? impl_->link.link->describe() : std::string();
 }

@@ -59,6 +59,7 @@ struct RunReport {
   std::uint64_t commands_refused = 0;
   std::optional<link::Link::Counters> link;  // when the run had a link
   std::string link_name;                     // "serial /dev/pts/3 115200 8N1", "udp 127.0.0.1:5555"
+  std::string link_detail;                   // the link's own counts (Modbus exceptions, ...), or ""
   std::optional<link::RegisterMap::Counters> registers;
   std::vector<ScoreValue> score;
   std::vector<AppliedEvent> events;
