@@ -21,6 +21,7 @@ add_library(cadmus_core SHARED
   plantdef/parse_plant.cpp
   plantdef/validate_plant.cpp
   plantdef/generate_plant.cpp
+  plantdef/compiler_output.cpp
   plantdef/build_plant.cpp
 )
 target_include_directories(cadmus_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

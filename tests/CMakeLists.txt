@@ -16,6 +16,7 @@ endfunction()
 cadmus_test(test_convergence unit unit/test_convergence.cpp)
 cadmus_test(test_stability unit unit/test_stability.cpp)
 cadmus_test(test_abm4 unit unit/test_abm4.cpp)
+cadmus_test(test_abm4_closed_loop unit unit/test_abm4_closed_loop.cpp)
 cadmus_test(test_steppers_api unit unit/test_steppers_api.cpp)
 cadmus_test(test_no_allocation unit unit/test_no_allocation.cpp)
 cadmus_test(test_transfer_function unit unit/test_transfer_function.cpp)
@@ -75,3 +76,16 @@ set_tests_properties(discretise_vs_scipy PROPERTIES
 add_test(NAME cli_demo_spindle
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/cli_demo_spindle.sh $<TARGET_FILE:cadmus>)
 set_tests_properties(cli_demo_spindle PROPERTIES LABELS integration)
+
+# The plant interface's promises, through the real compiler and loader; the
+# shared object of an older interface version is built here from C.
+add_library(cadmus_old_version_plant MODULE plantdef/abi/old_version_plant.c)
+set_target_properties(cadmus_old_version_plant PROPERTIES C_VISIBILITY_PRESET hidden)
+cadmus_test(test_plant_abi integration integration/test_plant_abi.cpp)
+target_include_directories(test_plant_abi PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_plant_abi PRIVATE
+  CADMUS_OLD_PLANT="$<TARGET_FILE:cadmus_old_version_plant>")
+add_dependencies(test_plant_abi cadmus_old_version_plant)
+
+cadmus_test(test_plant_closed_loop integration integration/test_plant_closed_loop.cpp)
+target_include_directories(test_plant_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/src)

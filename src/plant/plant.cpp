@@ -73,7 +73,22 @@ void store(void* address, T value) noexcept {
 
 }  // namespace
 
-void Handle::set(double v) noexcept {
+void Handle::set(double v) {
+  if (kind_ == Kind::constant) refuse_constant();
+  write(v);
+  if (kind_ == Kind::state) {
+    Plant::check(abi_, abi_->states_edited(instance_), "after a state was edited");
+  }
+}
+
+void Handle::refuse_constant() const {
+  throw Error(ErrorCode::invalid_argument,
+              "'" + std::string(abi_->variables[variable_].name) + "' is a constant of plant '" +
+                  abi_->name + "': it is compiled in and cannot be set; declare it as a parameter "
+                               "to change it between runs");
+}
+
+void Handle::write(double v) noexcept {
   switch (type_) {
     case Type::f32: store(address_, static_cast<float>(v)); return;
     case Type::f64: store(address_, v); return;
@@ -108,18 +123,30 @@ Plant Plant::load(const std::filesystem::path& shared_object) {
                 shared_object.string() + " is not a Cadmus plant (no " CADMUS_PLANT_ENTRY ")");
   }
   const cadmus_plant_abi* abi = entry();
-  if (!abi || abi->abi_version != CADMUS_PLANT_ABI_VERSION) {
+  if (!abi) throw Error(ErrorCode::invalid_argument, shared_object.string() + " is not a Cadmus plant");
+  if (abi->abi_version != CADMUS_PLANT_ABI_VERSION) {
+    // abi_version and name keep their place in every version: the name can be read.
     throw Error(ErrorCode::invalid_argument,
-                shared_object.string() + " was built for another plant interface version; "
-                                         "rebuild it with this cadmus");
+                "plant '" + std::string(abi->name ? abi->name : "?") + "' (" +
+                    shared_object.string() + ") was built for plant interface version " +
+                    std::to_string(abi->abi_version) + "; this cadmus loads version " +
+                    std::to_string(CADMUS_PLANT_ABI_VERSION) +
+                    ": rebuild it from its plant.yaml with this cadmus (cadmus build)");
   }
   void* instance = nullptr;
-  try {  // rethrown from here, as in reset()
-    instance = abi->create();
-  } catch (const std::exception& e) {
-    throw Error(ErrorCode::invalid_argument, std::string("plant '") + abi->name + "': " + e.what());
-  }
+  check(abi, abi->create(&instance), "");
   return Plant(std::move(library), abi, instance);
+}
+
+// The message is copied into an Error made here: it lives in the plant's
+// shared object, which may be unloaded before a caller up the stack reads it.
+void Plant::check(const cadmus_plant_abi* abi, std::int32_t status, std::string_view context) {
+  if (status == CADMUS_OK) return;
+  const char* message = abi->last_error();
+  std::string text = "plant '" + std::string(abi->name) + "': " +
+                     (message && *message ? message : "its code failed without a message");
+  if (!context.empty()) text += " (" + std::string(context) + ")";
+  throw Error(ErrorCode::invalid_argument, text);
 }
 
 Plant::Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance)
@@ -179,10 +206,22 @@ Handle Plant::handle(std::size_t variable, std::size_t element) const {
   }
   auto* base = static_cast<unsigned char*>(abi_->address(instance_, static_cast<std::uint32_t>(variable)));
   constexpr std::size_t sizes[] = {4, 8, 1, 2, 4, 8, 1, 2, 4, 8};
-  return Handle(base + element * sizes[static_cast<int>(info.type)], info.type);
+  return Handle(base + element * sizes[static_cast<int>(info.type)], info.type, info.kind, abi_,
+                instance_, static_cast<std::uint32_t>(variable));
 }
 
-std::int32_t Plant::step() noexcept { return abi_->step(instance_); }
+std::int32_t Plant::step() {
+  std::int32_t state = -1;
+  const std::int32_t status = abi_->step(instance_, &state);
+  if (status == CADMUS_NON_FINITE) return state;
+  if (status != CADMUS_OK) {
+    char where[96];
+    std::snprintf(where, sizeof where, "in step %lld, from t = %.9g s",
+                  static_cast<long long>(step_index()), time_s());
+    check(abi_, status, where);
+  }
+  return -1;
+}
 
 void Plant::step_checked() {
   const std::int32_t bad = step();
@@ -219,18 +258,14 @@ std::vector<ElementRef> recordable_elements(const Plant& plant) {
   return out;
 }
 
-void Plant::refresh_outputs() noexcept { abi_->refresh_outputs(instance_); }
+void Plant::refresh_outputs() { check(abi_, abi_->refresh_outputs(instance_), "computing the outputs"); }
 
-// An exception from the plant's code is rethrown as one made here: the
-// original's type information lives in the plant's shared object, which may be
-// unloaded before a caller up the stack reads the message.
-void Plant::reset() {
-  try {
-    abi_->reset(instance_);
-  } catch (const std::exception& e) {
-    throw Error(ErrorCode::invalid_argument, "plant '" + std::string(name()) + "': " + e.what());
-  }
+void Plant::states_edited() {
+  check(abi_, abi_->states_edited(instance_), "after a state was edited");
 }
+
+void Plant::reset() { check(abi_, abi_->reset(instance_), ""); }
+
 std::int64_t Plant::step_index() const noexcept { return abi_->step_index(instance_); }
 double Plant::time_s() const noexcept {
   return static_cast<double>(step_index()) * abi_->sample_time_s;

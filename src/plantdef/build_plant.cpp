@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "cadmus/error.hpp"
 #include "common/find_program.hpp"
+#include "compiler_output.hpp"
 #include "generate_plant.hpp"
 
 extern char** environ;
@@ -117,6 +119,10 @@ fs::path default_cache_dir() {
   return fs::temp_directory_path() / "cadmus-cache";
 }
 
+void report(const BuildResult& result, const BuildOptions& options) {
+  if (!result.warnings.empty() && options.report_warnings) options.report_warnings(result.warnings);
+}
+
 }  // namespace
 
 BuildOptions default_build_options() {
@@ -124,7 +130,8 @@ BuildOptions default_build_options() {
   o.cache_dir = default_cache_dir();
   const char* cxx = std::getenv("CXX");
   o.compiler = cxx && *cxx ? cxx : "c++";
-  o.flags = {"-std=c++20", "-O3", "-fPIC", "-shared", "-fvisibility=hidden", "-w"};
+  o.flags = {"-std=c++20", "-O3", "-fPIC", "-shared", "-fvisibility=hidden", "-Wall", "-Wextra"};
+  o.report_warnings = [](const std::string& warnings) { std::fputs(warnings.c_str(), stderr); };
   const char* inc = std::getenv("CADMUS_INCLUDE_DIR");
   o.include_dir = inc && *inc ? fs::path(inc) : fs::path(CADMUS_INCLUDE_DIR);
   const char* lib = std::getenv("CADMUS_LIBRARY_DIR");
@@ -139,8 +146,12 @@ BuildResult build_plant(const PlantSpec& spec, const BuildOptions& options) {
   const std::string source = generate_plant(spec, "plant.cpp");
   const std::string key = cache_key(source, compiler, options);
   const fs::path entry = options.cache_dir / (spec.name + "-" + key);
-  BuildResult result{entry / "plant.so", entry / "plant.cpp", true};
-  if (fs::exists(result.shared_object)) return result;
+  BuildResult result{entry / "plant.so", entry / "plant.cpp", true, ""};
+  if (fs::exists(result.shared_object)) {
+    result.warnings = read_file(entry / "warnings.txt");
+    report(result, options);
+    return result;
+  }
 
   fs::create_directories(options.cache_dir);
   const fs::path work = options.cache_dir / ("tmp-" + key + "-" + std::to_string(getpid()));
@@ -159,12 +170,15 @@ BuildResult build_plant(const PlantSpec& spec, const BuildOptions& options) {
     fs::remove_all(work);
     throw Error(ErrorCode::invalid_argument,
                 "compiling plant '" + spec.name + "' failed (" + compiler.string() +
-                    " exited with " + std::to_string(status) + "):\n" + log);
+                    " exited with " + std::to_string(status) + "):\n" + user_diagnostics(log));
   }
+  result.warnings = user_diagnostics(read_file(work / "build.log"));
+  std::ofstream(work / "warnings.txt") << result.warnings;
   std::error_code ec;
   fs::rename(work, entry, ec);  // atomic: the entry appears complete or not at all
   if (ec) fs::remove_all(work);  // another process built the same entry first
   result.cached = false;
+  report(result, options);
   return result;
 }
 

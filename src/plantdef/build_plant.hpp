@@ -5,6 +5,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct BuildOptions {
   std::vector<std::string> flags;     // -std=c++20 -O3 -fPIC -shared ...
   std::filesystem::path include_dir;  // Cadmus's public headers
   std::filesystem::path library_dir;  // where libcadmus_core.so is, linked by every plant
+  // Called with the compiler's warnings about the plant's code (at plant.yaml
+  // lines), again on a cached build; default_build_options() prints them on
+  // stderr. Empty: only BuildResult::warnings has them.
+  std::function<void(const std::string&)> report_warnings;
 };
 
 BuildOptions default_build_options();
@@ -26,6 +31,9 @@ struct BuildResult {
   std::filesystem::path shared_object;
   std::filesystem::path source;  // the generated C++, kept beside it
   bool cached = false;           // true when nothing had to be compiled
+  // The compiler's warnings (-Wall -Wextra), at plant.yaml:line:column, without
+  // the context lines about the generated code; "" when there were none.
+  std::string warnings;
 };
 
 // Throws cadmus::Error with the compiler's output when compilation fails,

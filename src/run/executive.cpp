@@ -59,7 +59,7 @@ void Executive::apply_commands() noexcept {
   }
 }
 
-void Executive::apply(const ResolvedAction& a) noexcept {
+void Executive::apply(const ResolvedAction& a) {
   switch (a.kind) {
     case ActionKind::set: {
       auto target = a.target;  // a handle is a pointer: a copy writes the same storage
@@ -160,7 +160,8 @@ void Executive::apply_command(const Command& c, RunResult& result) {
   e.fault = c.fault;
   e.value = c.value;
   const auto& vars = plant_.variables();
-  const bool variable_ok = c.variable < vars.size() && c.element < vars[c.variable].length;
+  const bool variable_ok = c.variable < vars.size() && c.element < vars[c.variable].length &&
+                           vars[c.variable].kind != plant::Kind::constant;
   switch (c.kind) {
     case CommandKind::pause: paused_ = true; e.kind = EventKind::pause; break;
     case CommandKind::resume: paused_ = false; e.kind = EventKind::resume; break;
@@ -277,8 +278,8 @@ bool Executive::step_once(RunResult& result) {
   apply_commands();
   const std::int64_t k = plant_.step_index();
   for (auto& d : scenario_.disturbances) d.target.set(d.scale * d.source->sample(k));
-  apply_due_events(result);
-  try {
+  try {  // an event's edit of a state is taken in by the plant's code, which may fail
+    apply_due_events(result);
     plant_.step_checked();
   } catch (const Error& e) {
     result.status = RunStatus::failed;

@@ -75,7 +75,7 @@ class Executive {
   bool step_once(RunResult& result);  // false: the run ends (result says why)
   void apply_commands() noexcept;
   void apply_due_events(RunResult& result);
-  void apply(const ResolvedAction& a) noexcept;
+  void apply(const ResolvedAction& a);
   void publish_sensors() noexcept;
   void push_record(bool force) noexcept;
   void push_event(const EventRecord& e) noexcept;

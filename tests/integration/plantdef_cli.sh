@@ -2,7 +2,8 @@
 # cadmus check / build / run on plant files as a user writes them: a good one
 # builds once and then comes from the cache; a compile error is reported at
 # its YAML line and column and leaves no cache entry; a missing compiler is
-# named; a state that becomes NaN stops the run with its name.
+# named; a warning is shown at its YAML line; a state that becomes NaN stops
+# the run with its name; no plant the project ships draws a warning.
 set -uo pipefail
 cadmus=$1 plants=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -38,6 +39,16 @@ expect_in "$bad:17:21: error: 'velocity' was not declared in this scope" "$out"
 ls "$CADMUS_CACHE_DIR" | grep -q misspelt && fail "a failed build left a cache entry"
 ls "$CADMUS_CACHE_DIR" | grep -q '^tmp-' && fail "a failed build left a work folder"
 
+# A warning is reported at its YAML line, without the generated code's context,
+# and again when the plant comes from the cache; the build still succeeds.
+warned=$plants/warnings/unused_variable.yaml
+for build in built cached; do
+  out=$("$cadmus" build "$warned" 2>&1) || fail "a plant with a warning did not build: $out"
+  expect_in "$build plant 'unused_variable'" "$out"
+  expect_in "$warned:13:16: warning: unused variable 'spare' [-Wunused-variable]" "$out"
+  grep -qE "In (member )?function|Plant_|plant\.cpp" <<<"$out" && fail "generated code's context shown: $out"
+done
+
 out=$(CXX=/nonexistent/g++ "$cadmus" build "$bad" 2>&1) && fail "built without a compiler"
 expect_in "C++ compiler '/nonexistent/g++' not found" "$out"
 
@@ -51,6 +62,7 @@ expect_in "state 'y' became inf at t = 1.01 s (step 101); last finite values: y 
 for plant in "$plants"/../../scenarios/*/*.yaml; do
   [[ $(basename "$plant") == scenario* ]] && continue
   out=$("$cadmus" run "$plant" --offline --duration 0.1 --quiet 2>&1) || fail "$plant: $out"
+  grep -q "warning:" <<<"$out" && fail "$plant builds with warnings: $out"
 done
 
 ((failures == 0)) && echo "plantdef cli: ok"

@@ -143,14 +143,19 @@ TEST(GeneratedPlant, ResetRestoresStatesAndVariablesButKeepsParameters) {
 
 }  // namespace
 
-// Values set before the first step reach the outputs when asked, not only
-// after a step: the first record of a run must agree with what was set.
+// Values set before the first step reach the outputs, not only after a step:
+// the first record of a run must agree with what was set. A state set is
+// taken in at once (the plant is told of the edit); a parameter when asked.
 TEST(GeneratedPlant, RefreshedOutputsFollowValuesSetBetweenSteps) {
   Plant p = build("scenarios/spindle/spindle_ode.yaml");
   p.handle("omega").set(10.0);
-  EXPECT_EQ(p.handle("speed_rpm").get(), 0.0);  // computed at creation, before the set
-  p.refresh_outputs();
   EXPECT_DOUBLE_EQ(p.handle("speed_rpm").get(), 10.0 * 60.0 / (2.0 * 3.14159265358979323846));
+
+  Plant q = build("tests/plantdef/good/every_feature.yaml");
+  q.handle("stiffness").set(80.0);
+  EXPECT_DOUBLE_EQ(q.handle("energy").get(), 0.5 * 40.0 * 0.1 * 0.1);  // as computed at creation
+  q.refresh_outputs();
+  EXPECT_DOUBLE_EQ(q.handle("energy").get(), 0.5 * 80.0 * 0.1 * 0.1);
 }
 
 // A model that refuses its parameters at reset is an error naming the model's

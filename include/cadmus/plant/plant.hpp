@@ -37,9 +37,14 @@ class Handle {
   Handle() = default;
   [[nodiscard]] double get() const noexcept;
   // Converted to the variable's type; an integer type saturates at its ends
-  // (NaN gives 0), so no value is undefined behaviour.
-  void set(double value) noexcept;
+  // (NaN gives 0), so no value is undefined behaviour. Setting a state tells
+  // the plant (Plant::states_edited). Throws cadmus::Error naming the variable
+  // for a constant (compiled in, read-only), and with the plant's message
+  // when its code fails while taking in an edited state.
+  void set(double value);
   [[nodiscard]] bool valid() const noexcept { return address_ != nullptr; }
+  // False for a constant: set() would refuse it.
+  [[nodiscard]] bool writable() const noexcept { return valid() && kind_ != Kind::constant; }
   // True when both handles read and write the same element.
   [[nodiscard]] bool same_storage(const Handle& other) const noexcept {
     return address_ == other.address_;
@@ -47,9 +52,19 @@ class Handle {
 
  private:
   friend class Plant;
-  Handle(void* address, Type type) : address_(address), type_(type) {}
+  Handle(void* address, Type type, Kind kind, const cadmus_plant_abi* abi, void* instance,
+         std::uint32_t variable)
+      : address_(address), abi_(abi), instance_(instance), variable_(variable), type_(type),
+        kind_(kind) {}
+  void write(double value) noexcept;
+  [[noreturn]] void refuse_constant() const;
+
   void* address_ = nullptr;
+  const cadmus_plant_abi* abi_ = nullptr;  // for a state: the plant to tell of an edit
+  void* instance_ = nullptr;
+  std::uint32_t variable_ = 0;
   Type type_ = Type::f64;
+  Kind kind_ = Kind::variable;
 };
 
 class Plant {
@@ -75,17 +90,23 @@ class Plant {
   [[nodiscard]] Handle handle(std::string_view name, std::size_t element = 0) const;
   [[nodiscard]] Handle handle(std::size_t variable, std::size_t element = 0) const;
 
-  // One sampling period; returns -1 or the index of the first non-finite state.
-  std::int32_t step() noexcept;
+  // One sampling period; returns -1 or the index of the first non-finite
+  // state. Throws cadmus::Error with the plant's message when its code throws.
+  std::int32_t step();
   // One sampling period; throws cadmus::Error naming the first state that is
-  // not finite, the time, and the last finite values of all states.
+  // not finite, the time, and the last finite values of all states, or with
+  // the plant's message when its code throws.
   void step_checked();
   // Throws cadmus::Error when a model refuses the parameters (its constructor
   // throws); the plant is then left as it was.
   void reset();
 
   // Recomputes the outputs from the present values (after sets between steps).
-  void refresh_outputs() noexcept;
+  void refresh_outputs();
+  // States were written from outside between steps: a multistep solver
+  // starts its history again and the outputs are recomputed. Handle::set on a
+  // state calls it; a program writing states through address() must too.
+  void states_edited();
 
   [[nodiscard]] std::int64_t step_index() const noexcept;
   [[nodiscard]] double time_s() const noexcept;  // step_index x sample time
@@ -94,6 +115,9 @@ class Plant {
   struct Library;
   Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance);
   [[nodiscard]] std::string non_finite_report(std::int32_t state) const;
+  friend class Handle;
+  // Throws cadmus::Error with the plant's message unless status is CADMUS_OK.
+  static void check(const cadmus_plant_abi* abi, std::int32_t status, std::string_view context);
 
   std::unique_ptr<Library> library_;
   const cadmus_plant_abi* abi_ = nullptr;

@@ -1,6 +1,10 @@
 /* The C interface between a compiled plant (a shared object generated from a
  * plant.yaml by `cadmus build`) and the program that loads it. C, so that the
- * boundary does not depend on the C++ ABI of whoever compiled either side. */
+ * boundary does not depend on the C++ ABI of whoever compiled either side.
+ *
+ * No C++ exception crosses it: every entry point that runs the plant's code
+ * catches everything and returns a status; the message of a failure is read
+ * with last_error(). */
 #ifndef CADMUS_PLANT_ABI_H
 #define CADMUS_PLANT_ABI_H
 
@@ -10,8 +14,21 @@
 extern "C" {
 #endif
 
-#define CADMUS_PLANT_ABI_VERSION 2u
+/* Version 3: status codes, last_error, states_edited. Every version keeps
+ * abi_version and name as the first two fields, so that a loader can name a
+ * plant built for another version when it refuses it. */
+#define CADMUS_PLANT_ABI_VERSION 3u
 #define CADMUS_PLANT_ENTRY "cadmus_plant_entry"
+
+/* What an entry point returns. */
+enum cadmus_status {
+  CADMUS_OK = 0,
+  /* The plant's code threw (a model refused its parameters, an equation
+   * called something that throws, memory ran out): last_error() says what. */
+  CADMUS_FAILED = 1,
+  /* step() only: a state is not finite after the step. */
+  CADMUS_NON_FINITE = 2
+};
 
 /* What a declared name is. */
 enum cadmus_kind {
@@ -19,7 +36,7 @@ enum cadmus_kind {
   CADMUS_INPUT = 1,
   CADMUS_DISTURBANCE = 2,
   CADMUS_PARAMETER = 3,
-  CADMUS_CONSTANT = 4,
+  CADMUS_CONSTANT = 4, /* compiled in: its storage is read-only */
   CADMUS_VARIABLE = 5,
   CADMUS_OUTPUT = 6
 };
@@ -58,15 +75,22 @@ typedef struct {
   uint32_t variable_count;
   const cadmus_variable_info* variables;
 
-  void* (*create)(void);
-  void (*destroy)(void* plant);
+  /* The message of the last call on this thread that returned CADMUS_FAILED
+   * (as errno is kept): "" when there was none. Valid until the next failing
+   * call on this thread. */
+  const char* (*last_error)(void);
+
+  /* A new instance in *plant, its outputs computed; *plant is null on failure. */
+  int32_t (*create)(void** plant);
+  void (*destroy)(void* plant); /* never fails */
   /* States, variables, models, step index and solver history to their initial
-   * values; parameters, inputs and disturbances keep what was set. */
-  void (*reset)(void* plant);
-  /* One sampling period. Returns -1, or the index (in state order) of the
-   * first state that is not finite afterwards. Allocation-free. */
-  int32_t (*step)(void* plant);
-  /* Storage of variable i: `length` values of its type. */
+   * values; parameters, inputs and disturbances keep what was set. On failure
+   * (a model refused the parameters) the plant is left as it was. */
+  int32_t (*reset)(void* plant);
+  /* One sampling period. CADMUS_NON_FINITE puts the index (in state order)
+   * of the first state that is not finite in *state. Allocation-free. */
+  int32_t (*step)(void* plant, int32_t* state);
+  /* Storage of variable i: `length` values of its type (read-only for a constant). */
   void* (*address)(void* plant, uint32_t variable);
   /* The states as they were before the last step (all finite if step() said so). */
   const double* (*previous_states)(const void* plant);
@@ -74,7 +98,11 @@ typedef struct {
   /* The outputs again from the present states, inputs and parameters: after
    * values were set between steps, so that what is read (the first record)
    * agrees with them. */
-  void (*refresh_outputs)(void* plant);
+  int32_t (*refresh_outputs)(void* plant);
+  /* States were written from outside between steps (a monitor command, a
+   * scenario event, a program): a multistep solver's history no longer
+   * describes them, so it starts again, and the outputs are recomputed. */
+  int32_t (*states_edited)(void* plant);
 } cadmus_plant_abi;
 
 /* Every compiled plant exports this one symbol. */
