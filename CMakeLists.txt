@@ -38,6 +38,7 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
 endif()
 
 include(CTest)
+add_subdirectory(hw)  # the FPGA cores (hw/README.md): Verilator tests, iCE40 bitstream
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
