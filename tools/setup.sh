@@ -19,6 +19,7 @@ packages=(
   nlohmann-json3-dev                      # the monitor's JSON (header-only)
   nodejs                                  # the monitor UI's build (npm comes with this image's nodejs)
   chromium                                # browser tests of the monitor UI (headless)
+  verilator yosys nextpnr-ice40 fpga-icestorm  # hw/: Verilator tests, iCE40 bitstream
 )
 
 missing=()

@@ -95,6 +95,9 @@ class ChipBench {
     return r.size() == 2 ? static_cast<std::uint16_t>(r[0] << 8 | r[1]) : 0;
   }
 
+  void wait(std::int64_t ticks) {
+    for (std::int64_t i = 0; i < ticks; ++i) tick(false, true, true);
+  }
   [[nodiscard]] std::int64_t illegal() const { return decoder_.illegal_transitions(); }
   [[nodiscard]] std::int64_t decoded() const { return decoder_.count(); }
 
@@ -189,6 +192,7 @@ TEST(HwSpindleHil, ReferenceControllerTracksTheRampAsOnThePc) {
   const std::int64_t before = chip.decoded();
   chip.talk({'A', 0x03, 0xFF, '!', '?'}, 0);
   const std::uint16_t counts = chip.read_register(1);
+  chip.wait(kPeriod);  // the step's edges are spread over the period
   EXPECT_EQ(chip.read_register(3), kCycles + 1);
   EXPECT_EQ(chip.read_register(0), 1023);
   EXPECT_EQ(chip.read_register(6), 2) << "garbage bytes";

@@ -135,10 +135,14 @@ int main(int argc, char** argv) {
   // Tmax = tmax_rated w_r / |w|, as floor(ENV_NUM / |w|) with w in 2^-32 rad/s.
   const u128 env_num = static_cast<u128>(tmax_rated) * w_rated;
 
-  // The bound (hw/docs/spindle_solver.md): per-step error injected into omega and d,
-  // carried by their pole a = 1 - alpha, and summed into the angle. Motoring (torque
-  // and speed of one sign): the envelope falls with |w|, so its slope only pulls
-  // omega's error back; what it passes on to the angle is bounded by its slope.
+  // The bound (hw/docs/spindle_solver.md). Per step, omega takes an error of at most
+  // e_w (its two roundings, its coefficients' quantisation at the largest speed and
+  // torque, the envelope's floor) and d at most e_d, both carried by the pole
+  // a = 1 - alpha. Motoring (torque and speed of one sign) the envelope falls with |w|,
+  // so the torque's answer to omega's error only pulls it back: |e_w| <= bw. The
+  // torque difference reaches d through n1, n2 exactly as it reaches omega through
+  // beta, so its part of d's error is (n1 p_k + n2 p_k-1) / beta, where p, omega's
+  // error less the part due to e_w alone, is within 2 bw. The angle sums d's error.
   const double w_max = env[2], t_max = rated_steps;
   const double d_max = w_max * T * counts_per_rad;
   const double a = 1.0 - alpha_w.value;
@@ -146,14 +150,12 @@ int main(int argc, char** argv) {
                      beta_w.error * t_max + beta_w.value * std::ldexp(1.0, -kTorqueFraction);
   const double e_d = 1.5 * std::ldexp(1.0, -kAngleFraction) + alpha_d.error * d_max +
                      (n1_d.error + n2_d.error) * t_max;
-  const double slope = rated_steps / env[1];  // torque steps per rad/s at the rated speed
-  double bw = 0, bd = 0, bth = 0, bt_prev = 0;
+  const double torque_to_d = (n1_d.value + n2_d.value) / beta_w.value;
+  double bw = 0, bd = 0, bth = 0;
   for (int k = 0; k < kBoundSteps; ++k) {
-    const double bt = slope * bw + std::ldexp(1.0, -kTorqueFraction);
-    bd = a * bd + e_d + n1_d.value * bt + n2_d.value * bt_prev;
     bw = a * bw + e_w;
-    bth += bd;
-    bt_prev = bt;
+    bd = a * bd + e_d;
+    bth += bd + torque_to_d * 2.0 * bw;
   }
 
   std::ofstream vh(argv[2]);
