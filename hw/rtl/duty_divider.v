@@ -38,7 +38,9 @@ module duty_divider #(
     end else begin
       done <= 1'b0;
       if (start) begin
-        num <= 2 * 1023 * {{(NUM_WIDTH-HIGH_WIDTH){1'b0}}, high_ticks} + PERIOD_TICKS;
+        // 2 x 1023 x high as (high << 11) - (high << 1): no multiplier block for a constant.
+        num <= ({{(NUM_WIDTH-HIGH_WIDTH){1'b0}}, high_ticks} << 11)
+             - ({{(NUM_WIDTH-HIGH_WIDTH){1'b0}}, high_ticks} << 1) + PERIOD_TICKS;
         rem <= 0;
         quo <= 11'd0;
         step <= 6'd0;
