@@ -14,19 +14,33 @@ endif()
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(HW_GENERATED ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The spindle solver's constants, computed by Cadmus's discretiser from the plant file.
+# verilate() runs Verilator once at configure time, and the files it generates depend on
+# the constants, so the generator (with the discretiser's two sources) is compiled and
+# run here too; the build's own run of it (below) writes the same files again.
+set(HW_SPINDLE_PLANT ${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${HW_SPINDLE_PLANT}
+  ${CMAKE_CURRENT_SOURCE_DIR}/tools/spindle_coefficients.cpp)
+file(MAKE_DIRECTORY ${HW_GENERATED})
+try_run(hw_coefficients_ran hw_coefficients_compiled
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/tools/spindle_coefficients.cpp
+          ${PROJECT_SOURCE_DIR}/src/solve/discretise.cpp
+          ${PROJECT_SOURCE_DIR}/src/solve/transfer_function.cpp
+  CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${PROJECT_SOURCE_DIR}/include"
+  LINK_LIBRARIES Eigen3::Eigen yaml-cpp
+  CXX_STANDARD 20
+  COMPILE_OUTPUT_VARIABLE hw_coefficients_compile_log
+  RUN_OUTPUT_VARIABLE hw_coefficients_log
+  ARGS ${HW_SPINDLE_PLANT} ${HW_GENERATED}/spindle_coefficients.vh
+       ${HW_GENERATED}/spindle_coefficients.hpp)
+if(NOT hw_coefficients_compiled OR NOT hw_coefficients_ran EQUAL 0)
+  message(FATAL_ERROR "hw: the spindle coefficient generator failed:\n"
+    "${hw_coefficients_compile_log}\n${hw_coefficients_log}")
+endif()
+string(STRIP "${hw_coefficients_log}" hw_coefficients_log)
+message(STATUS "hw: ${hw_coefficients_log}")
 # Width warnings are Verilog's implicit sizing of parameters and are many; the rest of
 # -Wall stays on and is fatal.
-if(NOT EXISTS ${HW_GENERATED}/spindle_coefficients.vh)
-  file(WRITE ${HW_GENERATED}/spindle_coefficients.vh "// Stand-in until the build generates it.\n")
-  foreach(name ALPHA_W BETA_W ALPHA_D N1_D N2_D)
-    file(APPEND ${HW_GENERATED}/spindle_coefficients.vh
-      "localparam [23:0] ${name} = 24'd1;\nlocalparam integer ${name}_SHIFT = 40;\n")
-  endforeach()
-  file(APPEND ${HW_GENERATED}/spindle_coefficients.vh "localparam [26:0] TMAX_RATED = 27'd1;\n"
-    "localparam [43:0] W_RATED = 44'd1;\nlocalparam [43:0] W_PEAK = 44'd2;\n"
-    "localparam [71:0] ENV_NUM = 72'd1;\nlocalparam integer SPEED_FRACTION = 32;\n"
-    "localparam integer ANGLE_FRACTION = 32;\nlocalparam integer TORQUE_FRACTION = 16;\n")
-endif()
 set(HW_VERILATOR_ARGS -Wall -Wno-WIDTH -Wno-UNUSEDSIGNAL -Wno-UNUSEDPARAM -I${HW_RTL}
   -I${HW_GENERATED} -O3)
 
@@ -80,13 +94,10 @@ hw_testbench(NAME test_hw_protoc16_bridge SOURCE tests/test_protoc16_bridge.cpp
 hw_bad_parameter(hw_bridge_rejects_rate protoc16_bridge -GCLKS_PER_BIT=2
   "CLKS_PER_BIT must be in 4..65535")
 
-# The spindle solver's constants, computed by Cadmus's discretiser from the plant file.
-# verilate() runs Verilator once at configure time, before the generator exists: it then
-# reads a stand-in with the same names, and the build replaces it (Verilator's own
-# dependency list includes the header, so the models are rebuilt from the real one).
+# The same generator in the build: a change of the plant file or the discretiser
+# regenerates the constants, and Verilator's dependency list rebuilds the models.
 add_executable(hw_spindle_coefficients tools/spindle_coefficients.cpp)
 target_link_libraries(hw_spindle_coefficients PRIVATE cadmus_core cadmus_warnings yaml-cpp)
-set(HW_SPINDLE_PLANT ${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml)
 add_custom_command(OUTPUT ${HW_GENERATED}/spindle_coefficients.vh ${HW_GENERATED}/spindle_coefficients.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${HW_GENERATED}
   COMMAND hw_spindle_coefficients ${HW_SPINDLE_PLANT} ${HW_GENERATED}/spindle_coefficients.vh

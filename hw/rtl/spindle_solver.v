@@ -14,7 +14,7 @@
 // theta and d in encoder counts x 2^-32. Each product is exact and rounded once
 // (half up) to the state's unit; hw/docs/spindle_solver.md has the error analysis.
 //
-// Timing: a step pulse with ready high gives `done` 8 ticks later with the new
+// Timing: a step pulse with ready high gives `done` 9 ticks later with the new
 // state; ready comes back at once below the rated speed, else after the 26-tick
 // envelope division for the new speed. A step while not ready is not taken and is
 // counted in missed_steps.
@@ -36,13 +36,14 @@ module spindle_solver (
 
   localparam [2:0] IDLE = 3'd0, MUL = 3'd1, WRITE = 3'd2, ENVELOPE = 3'd3;
   reg [2:0] state;
-  reg [2:0] issue, retire;  // products issued, and the one in prod now
-  reg prod_valid;
+  reg [2:0] issue;          // the next product to issue
+  reg [2:0] at_round, at_add;  // which product is in `prod`, which in `rounded`
+  reg prod_valid, rounded_valid;
   reg signed [26:0] t_net, t_prev;
   reg signed [43:0] d;
   reg signed [43:0] acc_w, acc_d;
   reg [26:0] tmax;  // Tmax(omega), command steps x 2^16
-  reg signed [69:0] prod;
+  reg signed [69:0] prod, rounded, half_r;
 
   // The operands of product i, and its rounding shift to the state's unit.
   reg signed [44:0] op_a;
@@ -56,17 +57,33 @@ module spindle_solver (
       default: begin op_a = {{18{t_prev[26]}}, t_prev}; op_b = N2_D; end
     endcase
   end
-  function integer shift_of(input [2:0] i);
-    case (i)
-      3'd0: shift_of = ALPHA_W_SHIFT;
-      3'd1: shift_of = TORQUE_FRACTION + BETA_W_SHIFT - SPEED_FRACTION;
-      3'd2: shift_of = ALPHA_D_SHIFT;
-      3'd3: shift_of = TORQUE_FRACTION + N1_D_SHIFT - ANGLE_FRACTION;
-      default: shift_of = TORQUE_FRACTION + N2_D_SHIFT - ANGLE_FRACTION;
+  // Each product's rounding shift to the state's unit; constants, so shifting by them
+  // is wiring and the pipeline's last stage is a 5-way choice and an adder.
+  localparam integer SH0 = ALPHA_W_SHIFT;
+  localparam integer SH1 = TORQUE_FRACTION + BETA_W_SHIFT - SPEED_FRACTION;
+  localparam integer SH2 = ALPHA_D_SHIFT;
+  localparam integer SH3 = TORQUE_FRACTION + N1_D_SHIFT - ANGLE_FRACTION;
+  localparam integer SH4 = TORQUE_FRACTION + N2_D_SHIFT - ANGLE_FRACTION;
+  reg signed [69:0] half_of_issue;  // 2^(shift - 1): rounds half up
+  always @(*) begin
+    case (issue)
+      3'd0: half_of_issue = 70'sd1 <<< (SH0 - 1);
+      3'd1: half_of_issue = 70'sd1 <<< (SH1 - 1);
+      3'd2: half_of_issue = 70'sd1 <<< (SH2 - 1);
+      3'd3: half_of_issue = 70'sd1 <<< (SH3 - 1);
+      default: half_of_issue = 70'sd1 <<< (SH4 - 1);
     endcase
-  endfunction
-  wire signed [69:0] half = 70'sd1 <<< (shift_of(retire) - 1);
-  wire signed [69:0] term = (prod + half) >>> shift_of(retire);
+  end
+  reg signed [69:0] term;
+  always @(*) begin
+    case (at_add)
+      3'd0: term = rounded >>> SH0;
+      3'd1: term = rounded >>> SH1;
+      3'd2: term = rounded >>> SH2;
+      3'd3: term = rounded >>> SH3;
+      default: term = rounded >>> SH4;
+    endcase
+  end
 
   // Saturation (eq. 3.23 as corrected): |cmd| >= Tmax gives +-Tmax.
   wire [26:0] cmd_mag = torque_cmd[26] ? -torque_cmd : torque_cmd;
@@ -98,9 +115,13 @@ module spindle_solver (
       acc_w <= 0;
       acc_d <= 0;
       prod <= 0;
+      rounded <= 0;
+      half_r <= 0;
       issue <= 3'd0;
-      retire <= 3'd0;
+      at_round <= 3'd0;
+      at_add <= 3'd0;
       prod_valid <= 1'b0;
+      rounded_valid <= 1'b0;
       done <= 1'b0;
       steps <= 32'd0;
       missed_steps <= 16'd0;
@@ -120,24 +141,29 @@ module spindle_solver (
             acc_d <= d;
             issue <= 3'd0;
             prod_valid <= 1'b0;
+            rounded_valid <= 1'b0;
             state <= MUL;
           end
         MUL: begin
-          // Issue product `issue` while the previous one is added in.
+          // Three stages: multiply, round, add in; product i + 1 enters as i moves on.
           if (issue <= 3'd4) begin
             prod <= op_a * $signed({1'b0, op_b});
-            retire <= issue;
+            half_r <= half_of_issue;
+            at_round <= issue;
             issue <= issue + 1'b1;
           end
           prod_valid <= issue <= 3'd4;
-          if (prod_valid) begin
-            case (retire)
+          rounded <= prod + half_r;
+          at_add <= at_round;
+          rounded_valid <= prod_valid;
+          if (rounded_valid) begin
+            case (at_add)
               3'd0: acc_w <= acc_w - term[43:0];
               3'd1: acc_w <= acc_w + term[43:0];
               3'd2: acc_d <= acc_d - term[43:0];
               default: acc_d <= acc_d + term[43:0];
             endcase
-            if (retire == 3'd4) state <= WRITE;
+            if (at_add == 3'd4) state <= WRITE;
           end
         end
         WRITE: begin

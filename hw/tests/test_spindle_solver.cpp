@@ -80,7 +80,7 @@ TEST(HwSpindleSolver, BitExactAgainstTheFixedPointModel) {
   EXPECT_EQ(bench.dut.m->missed_steps, 0);
   std::printf("solver step: %lld ticks to the new state, %lld until ready for the next\n",
               static_cast<long long>(max_latency), static_cast<long long>(max_busy));
-  EXPECT_LE(max_latency, 8);
+  EXPECT_LE(max_latency, 9);
 }
 
 TEST(HwSpindleSolver, AStepWhileBusyIsCountedNotTaken) {
