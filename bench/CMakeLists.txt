@@ -43,7 +43,7 @@ add_custom_target(bench_links
 # master/slave ping-pong of the same requests (bench/run_modbus.sh; BENCHMARKS.md "Modbus").
 add_executable(cadmus_bench_modbus bench_modbus.cpp modbus_lockstep.cpp modbus_raw_pingpong.cpp)
 target_include_directories(cadmus_bench_modbus PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cadmus_bench_modbus PRIVATE cadmus_core cadmus_fw PkgConfig::MODBUS Threads::Threads
+target_link_libraries(cadmus_bench_modbus PRIVATE cadmus_all cadmus_fw PkgConfig::MODBUS Threads::Threads
   cadmus_warnings)
 target_compile_definitions(cadmus_bench_modbus PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")

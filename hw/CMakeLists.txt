@@ -44,7 +44,7 @@ message(STATUS "hw: ${hw_coefficients_log}")
 set(HW_VERILATOR_ARGS -Wall -Wno-WIDTH -Wno-UNUSEDSIGNAL -Wno-UNUSEDPARAM -I${HW_RTL}
   -I${HW_GENERATED} -O3)
 
-# A testbench: gtest + cadmus_core + one verilated top module with parameters.
+# A testbench: gtest + cadmus_all + one verilated top module with parameters.
 #   hw_testbench(NAME test_x SOURCE tests/x.cpp TOP module PARAMS -GP=1 ... [EXTRA_RTL ...])
 function(hw_testbench)
   cmake_parse_arguments(tb "" "NAME;SOURCE;TOP;PREFIX" "PARAMS;EXTRA_RTL;LIBS;DEFINES" ${ARGN})
@@ -52,7 +52,7 @@ function(hw_testbench)
     set(tb_PREFIX V${tb_TOP})
   endif()
   add_executable(${tb_NAME} ${tb_SOURCE})
-  target_link_libraries(${tb_NAME} PRIVATE cadmus_core GTest::gtest_main ${tb_LIBS})
+  target_link_libraries(${tb_NAME} PRIVATE cadmus_all GTest::gtest_main ${tb_LIBS})
   set_source_files_properties(${tb_SOURCE} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror;-Wno-unused-parameter;-Wno-restrict")  # as cadmus_warnings
   target_include_directories(${tb_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests ${HW_GENERATED})
   target_compile_definitions(${tb_NAME} PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${tb_DEFINES})
@@ -97,7 +97,7 @@ hw_bad_parameter(hw_bridge_rejects_rate protoc16_bridge -GCLKS_PER_BIT=2
 # The same generator in the build: a change of the plant file or the discretiser
 # regenerates the constants, and Verilator's dependency list rebuilds the models.
 add_executable(hw_spindle_coefficients tools/spindle_coefficients.cpp)
-target_link_libraries(hw_spindle_coefficients PRIVATE cadmus_core cadmus_warnings yaml-cpp)
+target_link_libraries(hw_spindle_coefficients PRIVATE cadmus_all cadmus_warnings yaml-cpp)
 add_custom_command(OUTPUT ${HW_GENERATED}/spindle_coefficients.vh ${HW_GENERATED}/spindle_coefficients.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${HW_GENERATED}
   COMMAND hw_spindle_coefficients ${HW_SPINDLE_PLANT} ${HW_GENERATED}/spindle_coefficients.vh

@@ -82,7 +82,7 @@ void Handle::set(double v) {
 }
 
 void Handle::refuse_constant() const {
-  throw Error(ErrorCode::invalid_argument,
+  throw Error(ErrorCode::validation,
               "'" + std::string(abi_->variables[variable_].name) + "' is a constant of plant '" +
                   abi_->name + "': it is compiled in and cannot be set; declare it as a parameter "
                                "to change it between runs");
@@ -114,19 +114,19 @@ Plant Plant::load(const std::filesystem::path& shared_object) {
   auto library = std::make_unique<Library>();
   library->handle = dlopen(shared_object.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!library->handle) {
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::load,
                 "cannot load plant " + shared_object.string() + ": " + dlerror());
   }
   auto entry = reinterpret_cast<cadmus_plant_entry_fn>(dlsym(library->handle, CADMUS_PLANT_ENTRY));
   if (!entry) {
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::load,
                 shared_object.string() + " is not a Cadmus plant (no " CADMUS_PLANT_ENTRY ")");
   }
   const cadmus_plant_abi* abi = entry();
-  if (!abi) throw Error(ErrorCode::invalid_argument, shared_object.string() + " is not a Cadmus plant");
+  if (!abi) throw Error(ErrorCode::load, shared_object.string() + " is not a Cadmus plant");
   if (abi->abi_version != CADMUS_PLANT_ABI_VERSION) {
     // abi_version and name keep their place in every version: the name can be read.
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::abi_mismatch,
                 "plant '" + std::string(abi->name ? abi->name : "?") + "' (" +
                     shared_object.string() + ") was built for plant interface version " +
                     std::to_string(abi->abi_version) + "; this cadmus loads version " +
@@ -141,12 +141,12 @@ Plant Plant::load(const std::filesystem::path& shared_object) {
 // The message is copied into an Error made here: it lives in the plant's
 // shared object, which may be unloaded before a caller up the stack reads it.
 void Plant::check(const cadmus_plant_abi* abi, std::int32_t status, std::string_view context) {
-  if (status == CADMUS_OK) return;
+  if (status == CADMUS_PLANT_OK) return;
   const char* message = abi->last_error();
   std::string text = "plant '" + std::string(abi->name) + "': " +
                      (message && *message ? message : "its code failed without a message");
   if (!context.empty()) text += " (" + std::string(context) + ")";
-  throw Error(ErrorCode::invalid_argument, text);
+  throw Error(ErrorCode::model_refused, text);
 }
 
 Plant::Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance)
@@ -188,7 +188,7 @@ std::size_t Plant::index_of(std::string_view name) const {
   for (std::size_t i = 0; i < variables_.size(); ++i) {
     if (variables_[i].name == name) return i;
   }
-  throw Error(ErrorCode::invalid_argument,
+  throw Error(ErrorCode::validation,
               "plant '" + std::string(abi_->name) + "' has no variable '" + std::string(name) + "'");
 }
 
@@ -199,7 +199,7 @@ Handle Plant::handle(std::string_view name, std::size_t element) const {
 Handle Plant::handle(std::size_t variable, std::size_t element) const {
   const auto& info = variables_.at(variable);
   if (element >= info.length) {
-    throw Error(ErrorCode::invalid_argument, "'" + info.name + "' has " +
+    throw Error(ErrorCode::validation, "'" + info.name + "' has " +
                                                  std::to_string(info.length) +
                                                  " elements; element " + std::to_string(element) +
                                                  " does not exist");
@@ -213,8 +213,8 @@ Handle Plant::handle(std::size_t variable, std::size_t element) const {
 std::int32_t Plant::step() {
   std::int32_t state = -1;
   const std::int32_t status = abi_->step(instance_, &state);
-  if (status == CADMUS_NON_FINITE) return state;
-  if (status != CADMUS_OK) {
+  if (status == CADMUS_PLANT_NON_FINITE) return state;
+  if (status != CADMUS_PLANT_OK) {
     char where[96];
     std::snprintf(where, sizeof where, "in step %lld, from t = %.9g s",
                   static_cast<long long>(step_index()), time_s());
@@ -225,7 +225,7 @@ std::int32_t Plant::step() {
 
 void Plant::step_checked() {
   const std::int32_t bad = step();
-  if (bad >= 0) throw Error(ErrorCode::invalid_argument, non_finite_report(bad));
+  if (bad >= 0) throw Error(ErrorCode::non_finite_state, non_finite_report(bad));
 }
 
 std::string Plant::non_finite_report(std::int32_t state) const {

@@ -365,7 +365,7 @@ void Generator::variable_table() {
 }
 
 // The C boundary: every entry point that runs the plant's code is noexcept
-// and turns whatever it throws into CADMUS_FAILED and a message, kept per
+// and turns whatever it throws into CADMUS_PLANT_FAILED and a message, kept per
 // thread as errno is (create has no instance to keep it in).
 void Generator::abi() {
   e_ << "thread_local char error_[1024] = \"\";\n"
@@ -374,8 +374,8 @@ void Generator::abi() {
         "  try {\n    return f();\n  } catch (const std::exception& e) {\n"
         "    std::snprintf(error_, sizeof error_, \"%s\", e.what());\n  } catch (...) {\n"
         "    std::snprintf(error_, sizeof error_, \"%s\", \"it threw something that is not a "
-        "std::exception\");\n  }\n  return CADMUS_FAILED;\n}\n"
-        "constexpr std::int32_t kOk_ = CADMUS_OK;\n\n";
+        "std::exception\");\n  }\n  return CADMUS_PLANT_FAILED;\n}\n"
+        "constexpr std::int32_t kOk_ = CADMUS_PLANT_OK;\n\n";
   e_ << "std::int32_t create_(void** out) noexcept {\n  *out = nullptr;\n"
         "  return guarded_([&] {\n    auto p = std::make_unique<Plant_>();\n"
         "    p->outputs_(0.0);\n    *out = p.release();\n    return kOk_;\n  });\n}\n"
@@ -385,7 +385,7 @@ void Generator::abi() {
         "std::int32_t step_(void* p, std::int32_t* state) noexcept {\n"
         "  return guarded_([&] {\n    const std::int32_t bad = static_cast<Plant_*>(p)->step_();\n"
         "    if (bad < 0) return kOk_;\n    *state = bad;\n"
-        "    return static_cast<std::int32_t>(CADMUS_NON_FINITE);\n  });\n}\n"
+        "    return static_cast<std::int32_t>(CADMUS_PLANT_NON_FINITE);\n  });\n}\n"
         "const double* previous_(const void* p) noexcept {\n"
         "  return static_cast<const Plant_*>(p)->x_prev_.data();\n}\n"
         "std::int64_t index_(const void* p) noexcept {\n"

@@ -25,7 +25,7 @@ std::size_t export_csv(const LogReader& log, const std::filesystem::path& out,
   const ExportPlan plan = plan_export(log, selection);
   std::unique_ptr<std::FILE, FileCloser> file(std::fopen(out.c_str(), "w"));
   const auto refuse = [&out](int error) {
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::io,
                 "cannot write CSV export '" + out.string() + "': " + std::strerror(error));
   };
   if (!file) refuse(errno);

@@ -38,7 +38,7 @@ LiveCsv::LiveCsv(const std::filesystem::path& file, const run::RecordLayout& lay
   if (fd_ < 0 || !write_all(fd_, text_.data(), text_.size())) {
     const int error = errno;
     if (fd_ >= 0) ::close(fd_);
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::io,
                 "cannot write recording '" + file.string() + "': " + std::strerror(error));
   }
   text_.clear();

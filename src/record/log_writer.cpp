@@ -68,7 +68,7 @@ LogWriter::LogWriter(const std::filesystem::path& file, const run::RecordLayout&
                       chunk_crc_bytes);
   fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) {
-    throw Error(ErrorCode::invalid_argument,
+    throw Error(ErrorCode::io,
                 "cannot write recording '" + file.string() + "': " + std::strerror(errno));
   }
   write_header(layout, variables, every);
@@ -90,7 +90,7 @@ void LogWriter::write_header(const run::RecordLayout& layout,
     const int error = errno;
     ::close(fd_);
     fd_ = -1;
-    throw Error(ErrorCode::invalid_argument, "cannot write recording '" + path_.string() + "': " +
+    throw Error(ErrorCode::io, "cannot write recording '" + path_.string() + "': " +
                                                  std::strerror(error) + " (writing its header)");
   }
 }

@@ -24,7 +24,7 @@ struct VarFreer {
 using MatVar = std::unique_ptr<matvar_t, VarFreer>;
 
 [[noreturn]] void refuse(const std::filesystem::path& out, const std::string& why) {
-  throw Error(ErrorCode::invalid_argument,
+  throw Error(ErrorCode::io,
               "cannot write MAT export '" + out.string() + "': " + why);
 }
 

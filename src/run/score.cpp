@@ -63,26 +63,4 @@ std::string ScoreFigure::describe() const {
   return what;
 }
 
-std::string score_table(const std::vector<ScoreFigure>& score) {
-  std::size_t width = 0;
-  for (const auto& f : score) width = std::max(width, f.name().size());
-  std::string out;
-  for (const auto& f : score) {
-    const double v = f.value();
-    const std::string value = std::isnan(v) ? "-" : fmt::format("{:.4g}", v);
-    out += fmt::format("  {:<{}}  {:>10} {:<6} {}\n", f.name(), width, value, f.unit(), f.describe());
-  }
-  return out;
-}
-
-std::string score_json(const std::vector<ScoreFigure>& score) {
-  std::string out = "{";
-  for (std::size_t i = 0; i < score.size(); ++i) {
-    const double v = score[i].value();
-    out += fmt::format("{}\"{}\": {}", i == 0 ? "" : ", ", score[i].name(),
-                       std::isfinite(v) ? fmt::format("{:.17g}", v) : "null");
-  }
-  return out + "}\n";
-}
-
 }  // namespace cadmus::run

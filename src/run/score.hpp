@@ -36,8 +36,5 @@ class ScoreFigure {
   long long count_ = 0;
 };
 
-// The score as a text table and as JSON ({"name": value, ...}, null for no value).
-std::string score_table(const std::vector<ScoreFigure>& score);
-std::string score_json(const std::vector<ScoreFigure>& score);
 
 }  // namespace cadmus::run

@@ -19,15 +19,4 @@ std::int64_t DurationHistogram::quantile_ns(double q) const noexcept {
   return max_ns_;
 }
 
-std::string DurationHistogram::json() const {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer,
-                "{\"count\": %llu, \"mean_ns\": %.1f, \"p50_ns\": %lld, \"p99_ns\": %lld, "
-                "\"p999_ns\": %lld, \"max_ns\": %lld}",
-                static_cast<unsigned long long>(count_), mean_ns(),
-                static_cast<long long>(quantile_ns(0.5)), static_cast<long long>(quantile_ns(0.99)),
-                static_cast<long long>(quantile_ns(0.999)), static_cast<long long>(max_ns_));
-  return buffer;
-}
-
 }  // namespace cadmus::run

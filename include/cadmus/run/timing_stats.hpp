@@ -31,8 +31,6 @@ class DurationHistogram {
   // The upper edge of the bin holding the q-quantile (q in [0, 1]); max when
   // it falls in the overflow bin.
   [[nodiscard]] std::int64_t quantile_ns(double q) const noexcept;
-  // {"count":..,"mean_ns":..,"p50_ns":..,"p99_ns":..,"p999_ns":..,"max_ns":..}
-  [[nodiscard]] std::string json() const;
 
  private:
   std::vector<std::uint64_t> counts_;

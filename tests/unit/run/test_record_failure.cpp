@@ -30,7 +30,7 @@ std::string construction_error(const fs::path& file) {
   try {
     LogRecorder recorder(file, layout_with(columns));
   } catch (const cadmus::Error& e) {
-    EXPECT_EQ(e.code(), cadmus::ErrorCode::invalid_argument);
+    EXPECT_EQ(e.code(), cadmus::ErrorCode::io);
     return e.what();
   }
   return "constructed";
