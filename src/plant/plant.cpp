@@ -141,7 +141,7 @@ Plant Plant::load(const std::filesystem::path& shared_object) {
 // The message is copied into an Error made here: it lives in the plant's
 // shared object, which may be unloaded before a caller up the stack reads it.
 void Plant::check(const cadmus_plant_abi* abi, std::int32_t status, std::string_view context) {
-  if (status == CADMUS_OK) return;
+  if (status == CADMUS_PLANT_OK) return;
   const char* message = abi->last_error();
   std::string text = "plant '" + std::string(abi->name) + "': " +
                      (message && *message ? message : "its code failed without a message");
@@ -213,8 +213,8 @@ Handle Plant::handle(std::size_t variable, std::size_t element) const {
 std::int32_t Plant::step() {
   std::int32_t state = -1;
   const std::int32_t status = abi_->step(instance_, &state);
-  if (status == CADMUS_NON_FINITE) return state;
-  if (status != CADMUS_OK) {
+  if (status == CADMUS_PLANT_NON_FINITE) return state;
+  if (status != CADMUS_PLANT_OK) {
     char where[96];
     std::snprintf(where, sizeof where, "in step %lld, from t = %.9g s",
                   static_cast<long long>(step_index()), time_s());

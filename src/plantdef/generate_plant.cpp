@@ -4,8 +4,11 @@
 // steppers with the derivatives inlined.
 #include "generate_plant.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "value_types.hpp"
@@ -123,6 +126,7 @@ class Generator {
   [[nodiscard]] std::string stepper_type() const;
   [[nodiscard]] bool multistep() const { return spec_.solver.method == "abm4"; }
   [[nodiscard]] std::vector<const Declaration*> held() const;
+  [[nodiscard]] bool derivatives_use_a_model() const;
 
   const PlantSpec& spec_;
   Emitter e_;
@@ -264,29 +268,55 @@ void Generator::reset_and_step() {
   e_ << "    outputs_(static_cast<double>(step_index) * step_s);\n  }\n\n";
 }
 
-// What the derivatives may read that is held over a period: inputs,
-// disturbances, parameters and variables (which the hooks may change).
+// The identifiers in the code the derivatives run (algebraic and the
+// derivative expressions): what a step of the solver can read.
+std::set<std::string> derivative_names(const PlantSpec& spec) {
+  std::set<std::string> names;
+  auto scan = [&](const std::string& text) {
+    for (std::size_t i = 0; i < text.size();) {
+      const auto c = static_cast<unsigned char>(text[i]);
+      if (std::isalpha(c) || c == '_') {
+        std::size_t j = i;
+        while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
+        names.insert(text.substr(i, j - i));
+        i = j;
+      } else {
+        ++i;
+      }
+    }
+  };
+  if (spec.algebraic.present) scan(spec.algebraic.text);
+  for (const auto& d : spec.derivatives) scan(d.expression.text);
+  return names;
+}
+
+// What the derivatives read that is held over a period: the inputs,
+// disturbances, parameters and variables (which the hooks may change) that
+// their code names. A counter that only post_solve uses changes nothing.
 std::vector<const Declaration*> Generator::held() const {
+  const auto read = derivative_names(spec_);
   std::vector<const Declaration*> out;
   for (const auto* section :
        {&spec_.inputs, &spec_.disturbances, &spec_.parameters, &spec_.variables}) {
-    for (const auto& d : *section) out.push_back(&d);
+    for (const auto& d : *section) {
+      if (read.contains(d.name)) out.push_back(&d);
+    }
   }
   return out;
 }
 
-// ABM4's slopes are those of the period they were taken in. When a held value
-// changes at the period's boundary (a controller's new command), the older
-// slopes belong to another right-hand side, and extrapolating them makes the
-// method first order in a closed loop; so it starts again (three RK4 steps).
-// A model's internal state cannot be compared, so a plant with models starts
-// again every period.
+bool Generator::derivatives_use_a_model() const {
+  const auto read = derivative_names(spec_);
+  return std::any_of(spec_.models.begin(), spec_.models.end(),
+                     [&](const auto& m) { return read.contains(m.name); });
+}
+
 void Generator::held_inputs() {
   if (!multistep()) return;
   const auto values = held();
   for (const auto* d : values) e_ << "  " + storage_type(*d) + " " + d->name + "_held_{};\n";
   e_ << "  bool held_changed_() noexcept {\n    bool changed = " +
-            std::string(spec_.models.empty() ? "false" : "true") + ";\n";
+            std::string(derivatives_use_a_model() ? "true" : "false") + ";\n";
   for (const auto* d : values) {
     const std::string held = d->name + "_held_";
     e_ << "    if (std::memcmp(&" + d->name + ", &" + held + ", sizeof " + held + ") != 0) {\n      " +
@@ -365,7 +395,7 @@ void Generator::variable_table() {
 }
 
 // The C boundary: every entry point that runs the plant's code is noexcept
-// and turns whatever it throws into CADMUS_FAILED and a message, kept per
+// and turns whatever it throws into CADMUS_PLANT_FAILED and a message, kept per
 // thread as errno is (create has no instance to keep it in).
 void Generator::abi() {
   e_ << "thread_local char error_[1024] = \"\";\n"
@@ -374,8 +404,8 @@ void Generator::abi() {
         "  try {\n    return f();\n  } catch (const std::exception& e) {\n"
         "    std::snprintf(error_, sizeof error_, \"%s\", e.what());\n  } catch (...) {\n"
         "    std::snprintf(error_, sizeof error_, \"%s\", \"it threw something that is not a "
-        "std::exception\");\n  }\n  return CADMUS_FAILED;\n}\n"
-        "constexpr std::int32_t kOk_ = CADMUS_OK;\n\n";
+        "std::exception\");\n  }\n  return CADMUS_PLANT_FAILED;\n}\n"
+        "constexpr std::int32_t kOk_ = CADMUS_PLANT_OK;\n\n";
   e_ << "std::int32_t create_(void** out) noexcept {\n  *out = nullptr;\n"
         "  return guarded_([&] {\n    auto p = std::make_unique<Plant_>();\n"
         "    p->outputs_(0.0);\n    *out = p.release();\n    return kOk_;\n  });\n}\n"
@@ -385,7 +415,7 @@ void Generator::abi() {
         "std::int32_t step_(void* p, std::int32_t* state) noexcept {\n"
         "  return guarded_([&] {\n    const std::int32_t bad = static_cast<Plant_*>(p)->step_();\n"
         "    if (bad < 0) return kOk_;\n    *state = bad;\n"
-        "    return static_cast<std::int32_t>(CADMUS_NON_FINITE);\n  });\n}\n"
+        "    return static_cast<std::int32_t>(CADMUS_PLANT_NON_FINITE);\n  });\n}\n"
         "const double* previous_(const void* p) noexcept {\n"
         "  return static_cast<const Plant_*>(p)->x_prev_.data();\n}\n"
         "std::int64_t index_(const void* p) noexcept {\n"

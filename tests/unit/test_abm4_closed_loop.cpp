@@ -106,7 +106,7 @@ Run closed_loop(Way way, int substeps) {
     run.theta[k] = x[0];
     if (k == periods - 1) evaluations = 0;
     plant.torque = controller(x);  // a new held input at every boundary
-    if (way == Way::restart) abm4.restart();
+    if (way == Way::restart) cadmus::solve::held_inputs_changed(abm4);
     if (way == Way::refresh) refreshed.refresh(plant);
     const double t0 = k * period_s;
     for (int i = 0; i < substeps; ++i) {
@@ -170,6 +170,19 @@ TEST(Abm4ClosedLoop, RestartingEachPeriodIsFourthOrder) {
   for (int j = 3; j < 5; ++j) EXPECT_NEAR(e[j - 1] / e[j], 16.0, 3.0) << "halving " << j;
   EXPECT_EQ(closed_loop(Way::restart, 16).evaluations_per_period, 2 * 16 + 6)
       << "three RK4 steps of four evaluations, the rest two";
+}
+
+TEST(Abm4ClosedLoop, AOneStepMethodIsNotChangedByBeingTold) {
+  long evaluations = 0;
+  Pendulum plant{1.0, &evaluations};
+  Rk4<State> told, untold;
+  State a{0.1, 0.0}, b = a;
+  for (int k = 0; k < 10; ++k) {
+    cadmus::solve::held_inputs_changed(told);
+    told.do_step(plant, a, k * 1e-3, 1e-3);
+    untold.do_step(plant, b, k * 1e-3, 1e-3);
+  }
+  EXPECT_EQ(a, b);
 }
 
 TEST(Abm4ClosedLoop, RefreshingTheSlopesIsSecondOrder) {

@@ -116,7 +116,7 @@ class Plant {
   Plant(std::unique_ptr<Library> library, const cadmus_plant_abi* abi, void* instance);
   [[nodiscard]] std::string non_finite_report(std::int32_t state) const;
   friend class Handle;
-  // Throws cadmus::Error with the plant's message unless status is CADMUS_OK.
+  // Throws cadmus::Error with the plant's message unless status is CADMUS_PLANT_OK.
   static void check(const cadmus_plant_abi* abi, std::int32_t status, std::string_view context);
 
   std::unique_ptr<Library> library_;

@@ -21,13 +21,13 @@ extern "C" {
 #define CADMUS_PLANT_ENTRY "cadmus_plant_entry"
 
 /* What an entry point returns. */
-enum cadmus_status {
-  CADMUS_OK = 0,
+enum cadmus_plant_status {
+  CADMUS_PLANT_OK = 0,
   /* The plant's code threw (a model refused its parameters, an equation
    * called something that throws, memory ran out): last_error() says what. */
-  CADMUS_FAILED = 1,
+  CADMUS_PLANT_FAILED = 1,
   /* step() only: a state is not finite after the step. */
-  CADMUS_NON_FINITE = 2
+  CADMUS_PLANT_NON_FINITE = 2
 };
 
 /* What a declared name is. */
@@ -75,7 +75,7 @@ typedef struct {
   uint32_t variable_count;
   const cadmus_variable_info* variables;
 
-  /* The message of the last call on this thread that returned CADMUS_FAILED
+  /* The message of the last call on this thread that returned CADMUS_PLANT_FAILED
    * (as errno is kept): "" when there was none. Valid until the next failing
    * call on this thread. */
   const char* (*last_error)(void);
@@ -87,7 +87,7 @@ typedef struct {
    * values; parameters, inputs and disturbances keep what was set. On failure
    * (a model refused the parameters) the plant is left as it was. */
   int32_t (*reset)(void* plant);
-  /* One sampling period. CADMUS_NON_FINITE puts the index (in state order)
+  /* One sampling period. CADMUS_PLANT_NON_FINITE puts the index (in state order)
    * of the first state that is not finite in *state. Allocation-free. */
   int32_t (*step)(void* plant, int32_t* state);
   /* Storage of variable i: `length` values of its type (read-only for a constant). */

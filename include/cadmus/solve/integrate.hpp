@@ -16,7 +16,8 @@ concept Stepper = StateVector<S> && System<F, S> && requires(St& st, F& f, S& x,
 };
 
 // One sampling period of length `period` split into `substeps` equal steps,
-// starting at t0. Inputs the system reads stay as they are for the whole period.
+// starting at t0. Inputs the system reads stay as they are for the whole period;
+// when they changed since the last period, call held_inputs_changed() first.
 template <StateVector S, System<S> F, class St>
   requires Stepper<St, F, S>
 void advance_period(St& stepper, F&& sys, S& x, double t0, double period, int substeps = 1) {
@@ -27,6 +28,16 @@ void advance_period(St& stepper, F&& sys, S& x, double t0, double period, int su
   }
   const double h = period / substeps;
   for (int i = 0; i < substeps; ++i) stepper.do_step(sys, x, t0 + i * h, h);
+}
+
+// Tells a stepper that a value its system holds over the period (a sampled
+// controller's command, a disturbance sample) changed at the period's start.
+// A multistep method's stored slopes belong to the old value, and
+// extrapolating them would make it first order in a closed loop, so its
+// history starts again (ABM4: three RK4 steps); a one-step method needs nothing.
+template <class St>
+void held_inputs_changed(St& stepper) noexcept {
+  if constexpr (requires { stepper.restart(); }) stepper.restart();
 }
 
 // `steps` steps of size h from t0; observer(x, t) sees the initial state and
