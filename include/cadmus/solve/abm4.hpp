@@ -28,7 +28,8 @@ class Abm4 {
         xp_(prototype), fp_(prototype) {}
 
   // Forget the slope history, e.g. after a discontinuity (a backlash contact, a
-  // state edited between steps): the next three steps are RK4 again.
+  // state edited between steps, a held input that a sampled controller changed:
+  // see held_inputs_changed() in integrate.hpp): the next three steps are RK4 again.
   void restart() noexcept { stored_ = 0; }
 
   // True while the next step will be an RK4 start-up step.
