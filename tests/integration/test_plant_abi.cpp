@@ -152,3 +152,44 @@ TEST(PlantAbi, AnEditedStateUnderAbm4FollowsAFreshStartFromIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// Warnings are data as well as text: BuildResult::warnings holds them at the
+// YAML line, without the generated code's context, and a cached build gives
+// them again; the plant still builds.
+TEST(PlantBuild, WarningsComeAtTheirYamlLineAndAgainFromTheCache) {
+  const fs::path file = fs::path(CADMUS_SOURCE_DIR) / "tests/plantdef/warnings/unused_variable.yaml";
+  cadmus::plantdef::Diagnostics d(file.string());
+  cadmus::plantdef::PlantSpec spec;
+  ASSERT_TRUE(cadmus::plantdef::check_plant(file, d, spec)) << d.format();
+  auto options = cadmus::plantdef::default_build_options();
+  options.cache_dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "plant-cache";
+  int reported = 0;
+  options.report_warnings = [&](const std::string&) { ++reported; };
+  for (int build = 0; build < 2; ++build) {
+    const auto result = cadmus::plantdef::build_plant(spec, options);
+    if (build == 1) {
+      EXPECT_TRUE(result.cached);
+    }
+    EXPECT_NE(result.warnings.find(file.string() + ":13:16: warning: unused variable"),
+              std::string::npos)
+        << result.warnings;
+    EXPECT_EQ(result.warnings.find("In member function"), std::string::npos) << result.warnings;
+    EXPECT_EQ(result.warnings.find("plant.cpp"), std::string::npos) << result.warnings;
+    EXPECT_TRUE(fs::exists(result.shared_object));
+  }
+  EXPECT_EQ(reported, 2);
+}
+
+TEST(PlantBuild, TheGeneratedCodeDrawsNoWarning) {
+  const fs::path file = fs::path(CADMUS_SOURCE_DIR) / "tests/plantdef/good/every_feature.yaml";
+  cadmus::plantdef::Diagnostics d(file.string());
+  cadmus::plantdef::PlantSpec spec;
+  ASSERT_TRUE(cadmus::plantdef::check_plant(file, d, spec)) << d.format();
+  auto options = cadmus::plantdef::default_build_options();
+  options.cache_dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "plant-cache";
+  EXPECT_EQ(cadmus::plantdef::build_plant(spec, options).warnings, "");
+}
+
+}  // namespace
