@@ -21,7 +21,7 @@ extern "C" {
 #define CADMUS_PLANT_ENTRY "cadmus_plant_entry"
 
 /* What an entry point returns. */
-enum cadmus_status {
+enum cadmus_plant_status {
   CADMUS_PLANT_OK = 0,
   /* The plant's code threw (a model refused its parameters, an equation
    * called something that throws, memory ran out): last_error() says what. */
