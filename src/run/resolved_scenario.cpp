@@ -286,8 +286,8 @@ void Resolver::events(ResolvedScenario& r) {
 }
 
 void Resolver::record(ResolvedScenario& r) {
-  // The monitor streams the record's columns: it needs them without a file too.
-  if (spec_.record.file.empty() && !spec_.monitor.enabled) return;
+  // Resolved with or without a file: the monitor, an API callback or sink take
+  // the same records (a run with no sink pushes none).
   if (spec_.record.variables.empty()) {
     for (const auto& e : plant::recordable_elements(plant_)) {
       r.record.push_back({e.name, plant_.handle(e.variable, e.element), e.variable});

@@ -62,7 +62,8 @@ Assignment parse_assignment(const plant::Plant& plant, const std::string& text, 
 void check_assignment(const plant::Plant& plant, const Assignment& a, const std::string& origin) {
   const auto& info = plant.variables()[a.variable];
   if (info.kind == plant::Kind::constant || info.kind == plant::Kind::output) {
-    refuse(origin, fmt::format("a {} cannot be set{}", plant::to_string(info.kind),
+    refuse(origin, fmt::format("{} {} cannot be set{}", info.kind == plant::Kind::output ? "an" : "a",
+                               plant::to_string(info.kind),
                                info.kind == plant::Kind::constant ? "; declare it as a parameter" : ""));
   }
   if (!std::isfinite(a.value)) refuse(origin, fmt::format("{} is not a finite number", a.value));

@@ -98,6 +98,11 @@ void Session::Impl::finish() {
   }
   auto result = executive->finish();
   result.warnings = report.warnings;
+  if (link.link) {  // as the run ended: what a controller sends after it is answered, not counted
+    report.link = link.link->counters();
+    report.link_name = link.link->describe();
+    report.link_detail = link.link->counters_text();
+  }
   // A UDP controller learns the run's end from the status of its next reply, a
   // Modbus master from the exception 04 its next write gets: keep answering (no
   // more steps) until it exits. A serial one learns it when the line hangs up:
@@ -110,11 +115,6 @@ void Session::Impl::finish() {
     while (controller->running() && std::chrono::steady_clock::now() < end) {
       link.link->poll(std::chrono::milliseconds(20));
     }
-  }
-  if (link.link) {
-    report.link = link.link->counters();
-    report.link_name = link.link->describe();
-    report.link_detail = link.link->counters_text();
   }
   if (map) report.registers = map->counters();
   link.close();

@@ -24,6 +24,7 @@
 #include "cadmus/link/register_map.hpp"
 #include "cadmus_fw/controller.h"
 #include "cadmus_fw/ctl_file.h"
+#include "support/in_process_loop.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 #include "cadmus/record/recording.hpp"
@@ -61,82 +62,9 @@ int cadmus_run(const fs::path& scenario, const fs::path& out, std::string& outpu
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// The controller's law with no transport: each poll is one controller cycle
-// on the register map itself, exactly what the program does over a link.
-class InProcessController final : public cadmus::link::Link {
- public:
-  InProcessController(cadmus::link::RegisterMap& map, const cadmus_ctl_config& config) : map_(map) {
-    char message[256];
-    if (cadmus_ctl_init(&ctl_, &config, message, sizeof message) != 0) throw std::runtime_error(message);
-  }
-  cadmus::link::PollResult poll(std::chrono::nanoseconds) noexcept override {
-    if (!pending_) {
-      std::uint16_t sensors[26] = {}, commands[26] = {};
-      for (int r = 0; r < 26; ++r) sensors[r] = map_.peek_raw(r);
-      cadmus_ctl_cycle(&ctl_, sensors, commands);
-      for (std::uint8_t i = 0; i < ctl_.n_writes; ++i) {
-        map_.write_raw(ctl_.writes[i], commands[ctl_.writes[i]]);
-      }
-      pending_ = map_.commands_complete();
-    }
-    return pending_ ? cadmus::link::PollResult::step_requested : cadmus::link::PollResult::idle;
-  }
-  void stepped(std::uint64_t) noexcept override {
-    map_.clear_written();
-    pending_ = false;
-  }
-  void finish(int) noexcept override {}
-  [[nodiscard]] Counters counters() const noexcept override { return {}; }
-  [[nodiscard]] std::string describe() const override { return "in-process"; }
-
- private:
-  cadmus::link::RegisterMap& map_;
-  cadmus_ctl ctl_{};
-  bool pending_ = false;
-};
-
-cadmus_ctl_config controller_config(const fs::path& conf) {
-  std::ifstream in(conf);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string body = text.str();
-  static cadmus_ctl_file file;  // sources are kept by pointer: keep the names alive
-  static std::string name;
-  name = conf.string();
-  char message[256];
-  cadmus_ctl_file_init(&file);
-  if (cadmus_ctl_file_parse(&file, name.c_str(), body.data(), body.size(), message, sizeof message) != 0 ||
-      cadmus_ctl_file_set(&file, "test", 1, "device=in-process", message, sizeof message) != 0 ||
-      cadmus_ctl_file_finish(&file, message, sizeof message) != 0) {
-    throw std::runtime_error(message);
-  }
-  return file.control;
-}
-
 // The scenario run by the library's executive with the in-process controller.
 void run_in_process(const fs::path& scenario_file, const fs::path& conf, const fs::path& out) {
-  cadmus::plantdef::Diagnostics d(scenario_file.string());
-  auto spec = cadmus::scenario::parse_scenario(scenario_file, d);
-  ASSERT_TRUE(spec && d.empty()) << d.format();
-  const fs::path plant_file = fs::path(spec->folder) / spec->plant_file;
-  cadmus::plantdef::PlantSpec plant_spec;
-  ASSERT_TRUE(cadmus::plantdef::check_plant(plant_file, d, plant_spec)) << d.format();
-  auto options = cadmus::plantdef::default_build_options();
-  options.cache_dir = work_dir / "cache";
-  auto plant = cadmus::plant::Plant::load(cadmus::plantdef::build_plant(plant_spec, options).shared_object);
-  auto resolved = cadmus::run::resolve_scenario(*spec, plant, d);
-  ASSERT_TRUE(resolved) << d.format();
-  std::vector<cadmus::link::RegisterSpec> specs;
-  for (const auto& r : spec->link.registers) specs.push_back(r.spec);
-  cadmus::link::RegisterMap map(specs);
-  InProcessController controller(map, controller_config(conf));
-  cadmus::record::Recording recorder(out, cadmus::run::record_layout(*spec, plant, *resolved),
-                                     plant.variables());
-  cadmus::run::ExecutiveOptions eo;
-  eo.clock = spec->clock;
-  cadmus::run::Executive executive(plant, *resolved, &controller, &map, {&recorder}, eo);
-  const auto result = executive.run();
-  EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
+  cadmus::test::run_in_process(scenario_file, conf, out, work_dir / "cache");
 }
 
 class ExecutiveRuns : public ::testing::Test {

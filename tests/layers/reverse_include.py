@@ -56,7 +56,7 @@ cases = [
     # (a source of the layer, a header it may include, one it must not)
     ("src/link/udp_link.cpp", "cadmus/emulate/encoder_emulator.hpp", "run/executive.hpp"),
     ("src/link/udp_link.cpp", "cadmus/link/register_map.hpp", "cadmus/session.hpp"),
-    ("src/record/log_recorder.cpp", "cadmus/plant/plant.hpp", "cadmus/run/run_report.hpp"),
+    ("src/record/recording.cpp", "cadmus/plant/plant.hpp", "cadmus/run/run_report.hpp"),
     ("src/plantdef/build_plant.cpp", "plantdef/diagnostics.hpp", "scenario/scenario_spec.hpp"),
     ("src/run/executive.cpp", "scenario/scenario_spec.hpp", "monitor/monitor_json.hpp"),
     ("src/monitor/monitor_server.cpp", "run/executive.hpp", "session/session_impl.hpp"),

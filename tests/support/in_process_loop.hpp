@@ -19,7 +19,7 @@
 #include "cadmus_fw/ctl_file.h"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
-#include "run/csv_recorder.hpp"
+#include "cadmus/record/recording.hpp"
 #include "run/executive.hpp"
 #include "run/resolved_scenario.hpp"
 #include "scenario/parse_scenario.hpp"
@@ -96,7 +96,7 @@ inline void run_in_process(const std::filesystem::path& scenario_file, const std
   for (const auto& r : spec->link.registers) specs.push_back(r.spec);
   link::RegisterMap map(specs);
   InProcessController controller(map, controller_config(conf));
-  run::CsvRecorder recorder(out, run::record_layout(*spec, plant, *resolved), plant.variables());
+  record::Recording recorder(out, run::record_layout(*spec, plant, *resolved), plant.variables());
   run::ExecutiveOptions eo;
   eo.clock = spec->clock;
   run::Executive executive(plant, *resolved, &controller, &map, {&recorder}, eo);
