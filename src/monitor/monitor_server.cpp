@@ -87,7 +87,7 @@ void check_options(const MonitorOptions& o) {
 UniqueFd listen_on(const std::string& address, int port) {
   const std::string numeric = address == "localhost" ? "127.0.0.1" : address;
   addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
+  hints.ai_family = 0;  // any address family: IPv4 or IPv6 (the "unspecified" family is 0)
   hints.ai_socktype = SOCK_STREAM;
   hints.ai_flags = AI_NUMERICHOST | AI_PASSIVE | AI_NUMERICSERV;
   addrinfo* found = nullptr;
