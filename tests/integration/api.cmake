@@ -9,7 +9,7 @@ if(NOT CMAKE_MATCH_1)
 endif()
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/api_example.cpp "${CMAKE_MATCH_1}")
 add_executable(api_example ${CMAKE_CURRENT_BINARY_DIR}/api_example.cpp)
-target_link_libraries(api_example PRIVATE cadmus_all)
+target_link_libraries(api_example PRIVATE cadmus_session)
 add_test(NAME api_doc_example
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/api/run_example.sh $<TARGET_FILE:api_example>
           ${PROJECT_SOURCE_DIR}/scenarios/spindle)
