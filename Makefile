@@ -11,11 +11,13 @@ all: build
 setup:
 	@tools/setup.sh
 
+# A warm tree builds in silence: no "Built target" line per target, no
+# "Entering directory" pages; what is compiled still says so.
 configure: setup
-	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) > /dev/null
+	@cmake -S . -B $(BUILD) $(CMAKE_FLAGS) -DCMAKE_TARGET_MESSAGES=OFF > /dev/null
 
 build: configure
-	@cmake --build $(BUILD) -j $(JOBS)
+	@cmake --build $(BUILD) -j $(JOBS) -- --no-print-directory
 
 # The main job: the most complete demo the project has, ending on its own: the
 # satellite-tracking antenna through one whole pass, the reference controller

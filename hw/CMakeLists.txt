@@ -98,14 +98,16 @@ hw_bad_parameter(hw_bridge_rejects_rate protoc16_bridge -GCLKS_PER_BIT=2
 # regenerates the constants, and Verilator's dependency list rebuilds the models.
 add_executable(hw_spindle_coefficients tools/spindle_coefficients.cpp)
 target_link_libraries(hw_spindle_coefficients PRIVATE cadmus_all cadmus_warnings yaml-cpp)
-add_custom_command(OUTPUT ${HW_GENERATED}/spindle_coefficients.vh ${HW_GENERATED}/spindle_coefficients.hpp
+# The generator rewrites its files only when their text changes; the stamp says it ran.
+add_custom_command(OUTPUT ${HW_GENERATED}/spindle_coefficients.stamp
+  BYPRODUCTS ${HW_GENERATED}/spindle_coefficients.vh ${HW_GENERATED}/spindle_coefficients.hpp
   COMMAND ${CMAKE_COMMAND} -E make_directory ${HW_GENERATED}
   COMMAND hw_spindle_coefficients ${HW_SPINDLE_PLANT} ${HW_GENERATED}/spindle_coefficients.vh
           ${HW_GENERATED}/spindle_coefficients.hpp
+  COMMAND ${CMAKE_COMMAND} -E touch ${HW_GENERATED}/spindle_coefficients.stamp
   DEPENDS hw_spindle_coefficients ${HW_SPINDLE_PLANT}
   COMMENT "Spindle solver coefficients from ${HW_SPINDLE_PLANT}")
-add_custom_target(hw_generated DEPENDS ${HW_GENERATED}/spindle_coefficients.vh
-  ${HW_GENERATED}/spindle_coefficients.hpp)
+add_custom_target(hw_generated DEPENDS ${HW_GENERATED}/spindle_coefficients.stamp)
 
 hw_testbench(NAME test_hw_spindle_solver SOURCE tests/test_spindle_solver.cpp TOP spindle_solver)
 add_dependencies(test_hw_spindle_solver hw_generated)

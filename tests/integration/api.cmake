@@ -7,7 +7,8 @@ string(REGEX MATCH "```cpp\n(.*int main[^`]*)```" api_block "${api_doc}")
 if(NOT CMAKE_MATCH_1)
   message(FATAL_ERROR "docs/api.md: no ```cpp block with a main() found")
 endif()
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/api_example.cpp "${CMAKE_MATCH_1}")
+# Rewritten only when the doc's text changes, so a configure does not rebuild it.
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/api_example.cpp CONTENT "${CMAKE_MATCH_1}" @ONLY)
 add_executable(api_example ${CMAKE_CURRENT_BINARY_DIR}/api_example.cpp)
 target_link_libraries(api_example PRIVATE cadmus_session)
 add_test(NAME api_doc_example
