@@ -43,7 +43,7 @@ bool CallbackSink::push(std::span<const double> record) noexcept {
   try {
     f_(record);
   } catch (...) {
-    return false;  // a callback's failure must not end the step; the record counts as taken
+    return false;  // a callback that throws must not end the step: its record is refused instead
   }
   ++written_;
   return true;
