@@ -131,6 +131,10 @@ def the_standard_cases(m):
     expect(m, read(3, 0, 200), b"\x83\x03", "200 registers is more than 125")
     expect(m, struct.pack(">BHHB", 0x10, 0, 127, 254) + bytes(254), b"\x90\x03",
            "a write of 127 registers is longer than a frame")
+    # An RTU slave answers that before the rest of the long frame has arrived, then
+    # drops what follows until the line is silent for its inter-byte timeout (0.05 s):
+    # a master must leave that silence before its next frame, or the frame is dropped too.
+    time.sleep(0.2)
     expect(m, struct.pack(">BHH", 5, 0, 0x1234), b"\x85\x03", "a coil value not FF00 or 0000")
     expect(m, read(4, 1, 2), b"\x04\x04", "the sensors still answer after all that")
 
