@@ -45,6 +45,20 @@ link::SerialSettings serial_settings(const scenario::ScenarioSpec& s) {
   return serial;
 }
 
+// A serial line: `device: pty` is a pty pair Cadmus makes (the controller is
+// given the slave), anything else the device itself.
+template <class OnFd, class OnDevice>
+void open_line(const scenario::ScenarioSpec& s, ControllerLink& out, OnFd on_fd, OnDevice on_device) {
+  if (s.link.device == "pty") {
+    out.pty = open_pty();
+    out.device = out.pty->slave_path;
+    out.link = on_fd(out.pty->master);
+  } else {
+    out.device = s.link.device;
+    out.link = on_device();
+  }
+}
+
 }  // namespace
 
 PtyPair::~PtyPair() {
@@ -63,14 +77,9 @@ ControllerLink open_controller_link(const scenario::ScenarioSpec& s, link::Regis
     case scenario::Transport::none: break;
     case scenario::Transport::serial: {
       const auto serial = serial_settings(s);
-      if (s.link.device == "pty") {
-        out.pty = open_pty();
-        out.device = out.pty->slave_path;
-        out.link = link::open_serial_protoc16_fd(out.pty->master, serial, map, lockstep);
-      } else {
-        out.device = s.link.device;
-        out.link = link::open_serial_protoc16(serial, map, lockstep);
-      }
+      open_line(
+          s, out, [&](int fd) { return link::open_serial_protoc16_fd(fd, serial, map, lockstep); },
+          [&] { return link::open_serial_protoc16(serial, map, lockstep); });
       break;
     }
     case scenario::Transport::udp: {
@@ -90,14 +99,9 @@ ControllerLink open_controller_link(const scenario::ScenarioSpec& s, link::Regis
     }
     case scenario::Transport::modbus_rtu: {
       const auto rtu = modbus_rtu_settings(s.link, time_scale(s));
-      if (s.link.device == "pty") {
-        out.pty = open_pty();
-        out.device = out.pty->slave_path;
-        out.link = link::open_modbus_rtu_fd(out.pty->master, rtu, map, lockstep);
-      } else {
-        out.device = s.link.device;
-        out.link = link::open_modbus_rtu(rtu, map, lockstep);
-      }
+      open_line(
+          s, out, [&](int fd) { return link::open_modbus_rtu_fd(fd, rtu, map, lockstep); },
+          [&] { return link::open_modbus_rtu(rtu, map, lockstep); });
       break;
     }
   }
