@@ -349,14 +349,15 @@ bool Executive::run_lockstep(RunResult& result, const Hold& hold) {
     // started by hand on the printed device.
     const bool first = plant_.step_index() == 0;
     const double limit_s = first ? options_.clock.start_timeout_s : options_.clock.stall_timeout_s;
-    const auto deadline = limit_s > 0.0 ? Clock::now() + (first ? std::chrono::duration_cast<Clock::duration>(
-                                                                      std::chrono::duration<double>(limit_s))
-                                                                : stall)
+    auto now = Clock::now();
+    const auto deadline = limit_s > 0.0 ? now + (first ? std::chrono::duration_cast<Clock::duration>(
+                                                             std::chrono::duration<double>(limit_s))
+                                                       : stall)
                                         : Clock::time_point::max();
+    // next() has just looked at the stop, interrupt and hold requests; they
+    // are looked at again only when a wait ends without a step, so that a
+    // cycle reads the clock once and a prompt controller costs nothing more.
     for (;;) {
-      if (ended_by_request(result)) return true;
-      if (hold.request && hold.request->load()) return false;
-      const auto now = Clock::now();
       if (now >= deadline) {
         result.status = RunStatus::stalled;
         result.reason = fmt::format("no {}complete set of commands for {:g} s", first ? "first " : "", limit_s);
@@ -364,6 +365,9 @@ bool Executive::run_lockstep(RunResult& result, const Hold& hold) {
       }
       const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));
       if (link_->poll(wait) == link::PollResult::step_requested) break;
+      if (ended_by_request(result)) return true;
+      if (hold.request && hold.request->load()) return false;
+      now = Clock::now();
     }
     (void)may_step();
     if (!step_once(result)) return true;
