@@ -41,6 +41,7 @@ include(CTest)
 add_subdirectory(hw)  # the FPGA cores (hw/README.md): Verilator tests, iCE40 bitstream
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(fuzz)  # fuzz targets: libFuzzer in `make sanitize`, corpus replays here
 endif()
 
 option(CADMUS_BUILD_BENCH "Build the benchmarks" ON)

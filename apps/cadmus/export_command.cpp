@@ -30,9 +30,11 @@ char one_character(const std::string& option, const std::string& text) {
 }
 
 void warn_about_the_tail(const record::LogReader& log) {
-  if (log.ignored_bytes() > 0) {
-    fmt::print(stderr, "cadmus: warning: {}: {} bytes ignored after offset {} ({})\n",
-               log.file().string(), log.ignored_bytes(), log.valid_bytes(), log.tail_problem());
+  for (const auto& gap : log.gaps())
+    fmt::print(stderr, "cadmus: warning: {}: damaged: {}\n", log.file().string(), gap.describe());
+  if (!log.tail_problem().empty() && (log.gaps().empty() || !log.gaps().back().to_end)) {
+    fmt::print(stderr, "cadmus: warning: {}: the tail is cut short or has extra bytes ({})\n",
+               log.file().string(), log.tail_problem());
   }
   if (!log.end()) {
     fmt::print(stderr, "cadmus: warning: {}: no end marker (the run did not close its recording)\n",
@@ -91,7 +93,9 @@ int export_command(const ExportOptions& o) {
     const auto files = record::export_dat(log, o.out, selection);
     fmt::print("exported {} float32 files of {}: {}_*.dat\n", files.size(), o.log, o.out);
   }
-  return 0;
+  // What was intact is exported either way; a distinct status tells a script
+  // that damaged chunks inside the log were skipped (docs/cli.md).
+  return log.damaged() ? export_damaged_status : 0;
 }
 
 }  // namespace cadmus::app

@@ -25,8 +25,14 @@ struct ExportOptions {
 // Adds the `export` subcommand and its options to `app`, filling `options`.
 CLI::App* add_export_subcommand(CLI::App& app, ExportOptions& options);
 
-// Reads the log (a truncated tail is a warning on stderr, not an error),
-// writes the export and prints what it wrote. Returns 0; throws
+// The exit status of an export of a log in which damaged chunks were skipped
+// (the export holds every intact chunk; each gap is named on stderr).
+inline constexpr int export_damaged_status = 5;
+
+// Reads the log (a tail cut short is a warning on stderr, not an error; each
+// damaged stretch skipped is a warning naming its offset and the steps lost),
+// writes the export and prints what it wrote. Returns 0, or
+// export_damaged_status when damaged chunks were skipped; throws
 // cadmus::Error naming the option or file for anything wrong.
 int export_command(const ExportOptions& options);
 

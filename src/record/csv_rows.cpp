@@ -1,6 +1,8 @@
 #include "cadmus/record/csv_rows.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <string_view>
 
@@ -96,10 +98,14 @@ void CsvEventColumn::add(const run::EventRecord& event) { pending_.push_back(eve
 std::string CsvEventColumn::take(double time_s) {
   std::string cell;
   if (pending_.empty()) return cell;
-  const auto row_step = std::llround(time_s / layout_.step_s);
+  // A damaged or crafted log may hold a time beyond any step (or NaN): such a
+  // row is clamped into int64's range, so that no conversion overflows.
+  const double steps = time_s / layout_.step_s;
+  const auto row_step = std::isnan(steps) ? std::int64_t{-1} : std::llround(std::clamp(steps, -9.0e18, 9.0e18));
   // Events come in the order applied, so their steps never decrease: the
-  // first one not yet due ends the cell.
-  while (!pending_.empty() && pending_.front().step + 1 <= row_step) {
+  // first one not yet due ends the cell. (step < row_step, not step + 1 <=
+  // row_step: an event step of INT64_MAX must not overflow.)
+  while (!pending_.empty() && pending_.front().step < row_step) {
     if (!cell.empty()) cell += "; ";
     cell += run::describe(pending_.front(), layout_, variables_);
     pending_.pop_front();

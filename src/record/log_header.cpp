@@ -1,5 +1,6 @@
 #include "log_header.hpp"
 
+#include <cmath>
 #include <cstring>
 
 #include "byte_codec.hpp"
@@ -87,6 +88,11 @@ LogHeader decode_header_body(const unsigned char* body, std::size_t size,
   LogHeader h;
   run::RecordLayout& l = h.layout;
   l.step_s = c.f64("step_s");
+  // Every row's step is its time over this period: a crafted zero, negative
+  // or non-finite period would make each of them meaningless.
+  if (!(std::isfinite(l.step_s) && l.step_s > 0.0))
+    c.fail("step_s is " + std::to_string(l.step_s) + ", not a positive finite period",
+           log_preamble_bytes);
   l.seed = c.u64("seed");
   h.start_unix_ns = c.i64("start time");
   h.record_every = c.u64("record_every");

@@ -1,8 +1,16 @@
 #include "cadmus/record/log_reader.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <numeric>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
+#include <optional>
+#include <span>
+
+#include <sys/types.h>
 
 #include "byte_codec.hpp"
 #include "cadmus/error.hpp"
@@ -38,6 +46,28 @@ class LogReader::Source {
     }
     offset_ += n;
     return buffer_.data();
+  }
+
+  void seek(std::uint64_t offset) {
+    if (offset > size_ || ::fseeko(file_, static_cast<off_t>(offset), SEEK_SET) != 0)
+      fail("cannot seek (" + std::string(std::strerror(errno)) + ")", offset);
+    offset_ = offset;
+  }
+
+  // The offset of the first occurrence of `pattern` at or after `from`, or
+  // nothing; the position afterwards is undefined (seek() before reading on).
+  std::optional<std::uint64_t> find(std::span<const unsigned char> pattern, std::uint64_t from) {
+    constexpr std::uint64_t block = 64 * 1024;
+    for (std::uint64_t at = from; at < size_ && size_ - at >= pattern.size();) {
+      seek(at);
+      const auto n = static_cast<std::size_t>(std::min(block, size_ - at));
+      const unsigned char* p = take(n);
+      const unsigned char* hit = std::search(p, p + n, pattern.begin(), pattern.end());
+      if (hit != p + n) return at + static_cast<std::uint64_t>(hit - p);
+      if (n < block) break;
+      at += n - (pattern.size() - 1);  // a pattern across the blocks' border is found next time
+    }
+    return std::nullopt;
   }
 
   [[nodiscard]] std::uint64_t offset() const noexcept { return offset_; }
@@ -95,12 +125,31 @@ LogReader::LogReader(const std::filesystem::path& file) : path_(file) {
   Source in(file);
   read_header(in);
   valid_bytes_ = in.offset();
-  while (read_chunk(in)) valid_bytes_ = in.offset();
-  ignored_bytes_ = in.size() - valid_bytes_;
-  if (ignored_bytes_ > 0 && tail_problem_.empty()) {
-    tail_problem_ = std::to_string(ignored_bytes_) + " bytes after the end marker at offset " +
-                    std::to_string(valid_bytes_);
+  for (;;) {
+    const std::uint64_t at = in.offset();
+    const Outcome outcome = read_chunk(in);
+    if (outcome == Outcome::chunk) {
+      valid_bytes_ += in.offset() - at;
+      continue;
+    }
+    if (outcome == Outcome::end) break;
+    // A chunk that runs past the end of the file is a killed run's tail,
+    // unless an intact chunk follows: then its length was damaged.
+    const auto next = resynchronise(in, at);
+    if (!next && outcome == Outcome::truncated) break;
+    note_gap(at, next.value_or(in.size()), !next.has_value());
+    if (!next) break;
+    in.seek(*next);
+    resynchronising_ = true;
   }
+  ignored_bytes_ = in.size() - valid_bytes_;
+  const std::uint64_t skipped = std::accumulate(
+      gaps_.begin(), gaps_.end(), std::uint64_t{0}, [](std::uint64_t n, const LogGap& g) { return n + g.bytes; });
+  if (end_ && ignored_bytes_ > skipped && tail_problem_.empty()) {
+    tail_problem_ = std::to_string(ignored_bytes_ - skipped) + " bytes after the end marker at offset " +
+                    std::to_string(in.size() - (ignored_bytes_ - skipped));
+  }
+  settle_gaps();
 }
 
 void LogReader::read_header(Source& in) {
@@ -139,10 +188,11 @@ void LogReader::read_header(Source& in) {
   header_.version = version;
 }
 
-bool LogReader::stop_at(std::uint64_t offset, std::string problem) {
-  tail_problem_ = "chunk " + std::to_string(chunks_) + " at offset " + std::to_string(offset) +
+LogReader::Outcome LogReader::stop_at(std::uint64_t offset, std::string problem, Outcome why) {
+  last_problem_ = "chunk " + std::to_string(chunks_) + " at offset " + std::to_string(offset) +
                   ": " + std::move(problem);
-  return false;
+  if (why == Outcome::truncated) tail_problem_ = last_problem_;  // unless resynchronised
+  return why;
 }
 
 namespace {
@@ -160,10 +210,11 @@ ChunkHead decode_head(const unsigned char* h) {
 }
 
 // Why a chunk with this head cannot be the next one, or empty.
+// After a skipped stretch (`any_later`) the chunk may carry any later sequence number.
 std::string head_problem(const ChunkHead& h, std::uint64_t expected_sequence,
-                         std::size_t record_size) {
+                         std::size_t record_size, bool any_later) {
   if (h.magic != chunk_magic) return "bad magic " + hex32(h.magic);
-  if (h.sequence != expected_sequence) {
+  if (any_later ? h.sequence < expected_sequence : h.sequence != expected_sequence) {
     return "sequence number " + std::to_string(h.sequence) + ", expected " +
            std::to_string(expected_sequence);
   }
@@ -188,34 +239,125 @@ std::string head_problem(const ChunkHead& h, std::uint64_t expected_sequence,
 
 }  // namespace
 
-bool LogReader::read_chunk(Source& in) {
-  if (in.left() == 0 || end_) return false;
+LogReader::Outcome LogReader::read_chunk(Source& in) {
+  if (in.left() == 0 || end_) return Outcome::end;
   const std::uint64_t at = in.offset();
   const unsigned char* h = in.take(chunk_header_bytes);
   if (!h) {
     return stop_at(at, "truncated: " + std::to_string(in.left()) + " of its " +
-                           std::to_string(chunk_header_bytes) + " header bytes");
+                           std::to_string(chunk_header_bytes) + " header bytes", Outcome::truncated);
   }
   unsigned char head[chunk_header_bytes];
   std::memcpy(head, h, chunk_header_bytes);  // take() reuses its buffer for the payload
   const ChunkHead c = decode_head(head);
-  if (auto problem = head_problem(c, chunks_, record_size()); !problem.empty())
-    return stop_at(at, std::move(problem));
+  if (auto problem = head_problem(c, next_sequence_, record_size(), resynchronising_); !problem.empty())
+    return stop_at(at, std::move(problem), Outcome::damaged);
   const unsigned char* body = in.take(std::size_t{c.payload} + chunk_crc_bytes);
   if (!body) {
+    // A chunk cut short by the end of the file: what a killed run leaves.
     return stop_at(at, "truncated: " + std::to_string(in.left()) + " of its " +
                            std::to_string(c.payload + chunk_crc_bytes) +
-                           " payload and checksum bytes");
+                           " payload and checksum bytes", Outcome::truncated);
   }
   const auto stored = static_cast<std::uint32_t>(get_le(body + c.payload, 4));
   const std::uint32_t computed = crc32({body, c.payload}, crc32({head, chunk_header_bytes}));
   if (stored != computed) {
     return stop_at(
-        at, "checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")");
+        at, "checksum mismatch (stored " + hex32(stored) + ", computed " + hex32(computed) + ")",
+        Outcome::damaged);
   }
+  if (resynchronising_ && !gaps_.empty()) gaps_.back().chunks_missing = c.sequence - next_sequence_;
+  resynchronising_ = false;
   decode_payload(static_cast<ChunkType>(c.type), c.count, body);
   ++chunks_;
-  return true;
+  next_sequence_ = std::uint64_t{c.sequence} + 1;
+  return Outcome::chunk;
+}
+
+std::optional<std::uint64_t> LogReader::resynchronise(Source& in, std::uint64_t bad) {
+  static constexpr unsigned char magic[4] = {chunk_magic & 0xFF, chunk_magic >> 8 & 0xFF,
+                                             chunk_magic >> 16 & 0xFF, chunk_magic >> 24 & 0xFF};
+  const std::string problem = last_problem_;
+  for (std::uint64_t from = bad + 1;;) {
+    const auto candidate = in.find(magic, from);
+    if (!candidate) break;
+    in.seek(*candidate);
+    if (intact_chunk_at(in)) {
+      last_problem_ = problem;
+      tail_problem_.clear();  // a truncated-looking chunk with more after it was damage
+      return candidate;
+    }
+    from = *candidate + 1;
+  }
+  last_problem_ = problem;
+  return std::nullopt;
+}
+
+// Whether a whole chunk that could come next starts at the position: its
+// head, length and checksum, without decoding it.
+bool LogReader::intact_chunk_at(Source& in) const {
+  const unsigned char* h = in.take(chunk_header_bytes);
+  if (!h) return false;
+  unsigned char head[chunk_header_bytes];
+  std::memcpy(head, h, chunk_header_bytes);
+  const ChunkHead c = decode_head(head);
+  if (!head_problem(c, next_sequence_, record_size(), true).empty()) return false;
+  const unsigned char* body = in.take(std::size_t{c.payload} + chunk_crc_bytes);
+  if (!body) return false;
+  return static_cast<std::uint32_t>(get_le(body + c.payload, 4)) ==
+         crc32({body, c.payload}, crc32({head, chunk_header_bytes}));
+}
+
+void LogReader::note_gap(std::uint64_t from, std::uint64_t to, bool to_end) {
+  LogGap g;
+  g.offset = from;
+  g.bytes = to - from;
+  g.problem = last_problem_;
+  g.to_end = to_end;
+  g.records_before = record_count();
+  gaps_.push_back(std::move(g));
+  if (to_end) tail_problem_ = last_problem_;
+}
+
+// The steps each gap lost, once the records after it are known: a record's
+// step is its time over the period; the recorder kept every record_every-th.
+void LogReader::settle_gaps() {
+  const std::int64_t every = static_cast<std::int64_t>(std::max<std::uint64_t>(1, header_.record_every));
+  const auto step_of = [&](std::size_t i) -> std::int64_t {
+    const double steps = record(i)[0] / header_.layout.step_s;
+    return std::isfinite(steps) ? std::llround(std::clamp(steps, -9.0e18, 9.0e18)) : 0;
+  };
+  std::int64_t lost_before = 0;  // records lost in the gaps before, to share out the end's count
+  for (auto& g : gaps_) {
+    g.first_step_lost = g.records_before == 0 ? 0 : step_of(g.records_before - 1) + every;
+    const std::int64_t unread = end_ ? static_cast<std::int64_t>(end_->records_written) -
+                                           static_cast<std::int64_t>(record_count()) - lost_before
+                                     : 0;
+    if (g.records_before < record_count()) {
+      g.last_step_lost = step_of(g.records_before) - every;
+    } else if (unread > 0) {  // no record after it, but the end marker says how many were written
+      g.last_step_lost = g.first_step_lost + unread * every - every;
+    } else {
+      g.last_step_lost = g.to_end ? std::numeric_limits<std::int64_t>::max() : g.first_step_lost - 1;
+    }
+    if (g.last_step_lost != std::numeric_limits<std::int64_t>::max() && g.last_step_lost >= g.first_step_lost)
+      lost_before += (g.last_step_lost - g.first_step_lost) / every + 1;
+  }
+}
+
+std::string LogGap::describe() const {
+  std::string text = "offset " + std::to_string(offset) + ": " + std::to_string(bytes) +
+                     " bytes skipped (" + problem + ")";
+  if (chunks_missing > 0) text += ", " + std::to_string(chunks_missing) + " chunk(s) missing";
+  if (last_step_lost == std::numeric_limits<std::int64_t>::max()) {
+    text += "; the records from step " + std::to_string(first_step_lost) + " on are lost";
+  } else if (first_step_lost <= last_step_lost) {
+    text += "; steps " + std::to_string(first_step_lost) + " to " + std::to_string(last_step_lost) +
+            " lost";
+  } else {
+    text += "; no record lost (events may be)";
+  }
+  return text;
 }
 
 void LogReader::decode_payload(ChunkType type, std::uint32_t count, const unsigned char* body) {

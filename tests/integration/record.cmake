@@ -93,3 +93,9 @@ add_test(NAME record_check_format_python
   COMMAND ${CADMUS_PYTHON} ${ref}/record_read_log.py ${record_out}/known.log --check-known)
 set_tests_properties(record_check_format_python PROPERTIES
   FIXTURES_REQUIRED record_known LABELS integration)
+
+# A damaged chunk inside the log: skipped, named, the end marker found, exit 5.
+add_test(NAME record_damaged_export
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_damaged_export.sh $<TARGET_FILE:cadmus>
+          ${record_out}/known.log ${record_out}/damaged)
+set_tests_properties(record_damaged_export PROPERTIES FIXTURES_REQUIRED record_known LABELS integration)

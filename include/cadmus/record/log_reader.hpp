@@ -1,7 +1,8 @@
 // Reads a binary log back (thesis sections 4.3.3 and 6.3.1, recording for other tools;
-// docs/recording.md): validates the header, then every chunk in turn, and
-// stops at the first one that is truncated or fails its checksum, which is
-// what a run killed mid-write leaves behind.
+// docs/recording.md): validates the header, then every chunk in turn. A chunk
+// cut short by the end of the file (what a run killed mid-write leaves) ends
+// the reading; a damaged chunk with more of the file after it is skipped: the
+// reader resynchronises at the next intact chunk and says what was lost.
 #pragma once
 
 #include <cstdint>
@@ -32,6 +33,23 @@ struct LogEnd {
   std::uint64_t events_written = 0;
   std::uint64_t events_lost = 0;
   std::int64_t end_unix_ns = 0;
+};
+
+// A stretch of the file skipped between two intact chunks (or before the end
+// of the file): where, how long, why, and the steps whose records it held.
+struct LogGap {
+  std::uint64_t offset = 0;  // of the first byte skipped
+  std::uint64_t bytes = 0;
+  std::string problem;       // what was wrong with the chunk found there
+  std::uint64_t chunks_missing = 0;  // sequence numbers skipped (0 when unknown: at the end)
+  // The recorded steps known to be lost, first and last (step = time / step_s),
+  // from the records on either side; first > last when no record is known lost.
+  std::int64_t first_step_lost = 0;
+  std::int64_t last_step_lost = -1;
+  bool to_end = false;  // nothing intact after it: the rest of the file is lost
+  std::size_t records_before = 0;  // records read before it
+  // "offset 1234: 1072 bytes skipped (checksum mismatch ...); steps 192 to 223 lost"
+  [[nodiscard]] std::string describe() const;
 };
 
 class LogReader {
@@ -69,13 +87,23 @@ class LogReader {
   [[nodiscard]] const std::string& tail_problem() const noexcept { return tail_problem_; }
   // Closed cleanly: the end marker was read and nothing follows it.
   [[nodiscard]] bool complete() const noexcept { return end_.has_value() && ignored_bytes_ == 0; }
+  // Damaged chunks skipped, in file order (a cut-short tail is not one: see tail_problem()).
+  [[nodiscard]] const std::vector<LogGap>& gaps() const noexcept { return gaps_; }
+  // True when a damaged chunk was skipped: records or events inside the file are lost.
+  [[nodiscard]] bool damaged() const noexcept { return !gaps_.empty(); }
 
  private:
   class Source;
   void read_header(Source& in);
-  bool read_chunk(Source& in);  // false: stop (end marker, end of file, bad chunk)
+  enum class Outcome { chunk, end, truncated, damaged };
+  Outcome read_chunk(Source& in);
+  // After a damaged chunk at `bad`: the offset of the next intact chunk, or nothing.
+  std::optional<std::uint64_t> resynchronise(Source& in, std::uint64_t bad);
+  [[nodiscard]] bool intact_chunk_at(Source& in) const;
+  void note_gap(std::uint64_t from, std::uint64_t to, bool to_end);
+  void settle_gaps();
   void decode_payload(ChunkType type, std::uint32_t count, const unsigned char* body);
-  bool stop_at(std::uint64_t offset, std::string problem);  // always false
+  Outcome stop_at(std::uint64_t offset, std::string problem, Outcome why);
 
   std::filesystem::path path_;
   LogHeader header_;
@@ -83,9 +111,13 @@ class LogReader {
   std::vector<run::EventRecord> events_;
   std::optional<LogEnd> end_;
   std::uint64_t chunks_ = 0;
+  std::uint64_t next_sequence_ = 0;
+  bool resynchronising_ = false;  // the next chunk may have any later sequence number
+  std::vector<LogGap> gaps_;
   std::uint64_t valid_bytes_ = 0;
   std::uint64_t ignored_bytes_ = 0;
   std::string tail_problem_;
+  std::string last_problem_;  // of the chunk that stopped the last read
 };
 
 }  // namespace cadmus::record

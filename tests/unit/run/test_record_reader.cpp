@@ -1,6 +1,7 @@
 // The log reader on damaged files: a tail cut anywhere is ignored and
-// measured, a corrupted chunk stops the reading there, and a damaged header
-// is an error that names the file and the byte offset.
+// measured, a corrupted chunk is skipped to the next intact one with the steps
+// it held named, and a damaged header is an error that names the file and the
+// byte offset.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -104,7 +105,13 @@ TEST(RecordReader, ATailCutAnywhereIsIgnoredAndMeasured) {
   }
 }
 
-TEST(RecordReader, AFlippedBitStopsReadingAtItsChunk) {
+void expect_records_from(const LogReader& log, std::size_t at, std::size_t first_k, std::size_t count) {
+  for (std::size_t i = 0; i < count; ++i)
+    for (std::size_t c = 0; c < columns; ++c)
+      ASSERT_TRUE(same_bits(log.record(at + i)[c + 1], awkward(first_k + i, c))) << "record " << first_k + i;
+}
+
+TEST(RecordReader, AFlippedBitSkipsItsChunkAndNamesTheStepsLost) {
   ScratchDir dir;
   const auto clean = bytes_of(write_log(dir));
   const std::size_t first = header_bytes(clean);
@@ -116,13 +123,76 @@ TEST(RecordReader, AFlippedBitStopsReadingAtItsChunk) {
     bytes[at + within] = static_cast<char>(bytes[at + within] ^ 0x10);
     write_bytes(bad, bytes, bytes.size());
     const LogReader log(bad);
-    EXPECT_EQ(log.chunk_count(), 6u);
-    EXPECT_EQ(log.valid_bytes(), at);
-    EXPECT_EQ(log.ignored_bytes(), bytes.size() - at);
-    EXPECT_NE(log.tail_problem().find("chunk 6 at offset " + std::to_string(at)), std::string::npos)
-        << log.tail_problem();
-    expect_records_intact(log, 6 * records_per_chunk);
+    EXPECT_EQ(log.chunk_count(), chunks);  // 0-5, 7-9 and the end marker
+    EXPECT_TRUE(log.end().has_value());    // found after the damage
+    EXPECT_TRUE(log.damaged());
+    EXPECT_FALSE(log.complete());
+    EXPECT_EQ(log.valid_bytes(), bytes.size() - chunk_bytes);
+    EXPECT_EQ(log.ignored_bytes(), chunk_bytes);
+    ASSERT_EQ(log.gaps().size(), 1u);
+    const LogGap& g = log.gaps()[0];
+    EXPECT_EQ(g.offset, at);
+    EXPECT_EQ(g.bytes, chunk_bytes);
+    EXPECT_EQ(g.chunks_missing, 1u);
+    EXPECT_EQ(g.first_step_lost, 6 * records_per_chunk);
+    EXPECT_EQ(g.last_step_lost, 7 * records_per_chunk - 1);
+    EXPECT_NE(g.describe().find("chunk 6 at offset " + std::to_string(at)), std::string::npos) << g.describe();
+    EXPECT_NE(g.describe().find("steps 192 to 223 lost"), std::string::npos) << g.describe();
+    ASSERT_EQ(log.record_count(), (chunks - 1) * records_per_chunk);
+    expect_records_from(log, 0, 0, 6 * records_per_chunk);
+    expect_records_from(log, 6 * records_per_chunk, 7 * records_per_chunk, 3 * records_per_chunk);
   }
+}
+
+TEST(RecordReader, ADamagedLengthThatLooksLikeATruncationIsSkippedWhenMoreFollows) {
+  ScratchDir dir;
+  auto bytes = bytes_of(write_log(dir));
+  const std::size_t at = header_bytes(bytes) + 2 * chunk_bytes;
+  bytes[at + 19] = static_cast<char>(0x7F);  // chunk 2's payload length: 2 GiB, past the end
+  write_bytes(dir / "long.log", bytes, bytes.size());
+  const LogReader log(dir / "long.log");
+  ASSERT_EQ(log.gaps().size(), 1u);
+  EXPECT_EQ(log.gaps()[0].offset, at);
+  EXPECT_EQ(log.gaps()[0].first_step_lost, 2 * records_per_chunk);
+  EXPECT_EQ(log.gaps()[0].last_step_lost, 3 * records_per_chunk - 1);
+  EXPECT_TRUE(log.tail_problem().empty()) << log.tail_problem();
+  EXPECT_TRUE(log.end().has_value());
+}
+
+TEST(RecordReader, TwoDamagedStretchesAndABadLastChunkBeforeTheEndMarker) {
+  ScratchDir dir;
+  auto bytes = bytes_of(write_log(dir));
+  const std::size_t first = header_bytes(bytes);
+  for (const std::size_t chunk : {1u, 2u, 9u}) bytes[first + chunk * chunk_bytes + 100] ^= 0x01;
+  write_bytes(dir / "two.log", bytes, bytes.size());
+  const LogReader log(dir / "two.log");
+  ASSERT_EQ(log.gaps().size(), 2u);
+  EXPECT_EQ(log.gaps()[0].bytes, 2 * chunk_bytes);  // chunks 1 and 2, one stretch
+  EXPECT_EQ(log.gaps()[0].chunks_missing, 2u);
+  EXPECT_EQ(log.gaps()[0].first_step_lost, 32);
+  EXPECT_EQ(log.gaps()[0].last_step_lost, 95);
+  // The last records chunk: no record after it, but the end marker's count says how many.
+  EXPECT_EQ(log.gaps()[1].first_step_lost, 9 * 32);
+  EXPECT_EQ(log.gaps()[1].last_step_lost, 10 * 32 - 1);
+  EXPECT_EQ(log.record_count(), 7 * records_per_chunk);
+}
+
+TEST(RecordReader, DamageWithNothingIntactAfterLosesTheRestAndSaysSo) {
+  ScratchDir dir;
+  auto bytes = bytes_of(write_log(dir));
+  const std::size_t first = header_bytes(bytes);
+  // Chunk 8 damaged, and the magic of every chunk after it too.
+  bytes[first + 8 * chunk_bytes + 50] ^= 0x01;
+  for (std::size_t c = 9; c <= chunks; ++c) bytes[first + c * chunk_bytes] = 'X';
+  write_bytes(dir / "rest.log", bytes, bytes.size());
+  const LogReader log(dir / "rest.log");
+  ASSERT_EQ(log.gaps().size(), 1u);
+  EXPECT_TRUE(log.gaps()[0].to_end);
+  EXPECT_EQ(log.gaps()[0].bytes, bytes.size() - (first + 8 * chunk_bytes));
+  EXPECT_NE(log.gaps()[0].describe().find("the records from step 256 on are lost"), std::string::npos)
+      << log.gaps()[0].describe();
+  EXPECT_FALSE(log.end().has_value());
+  EXPECT_FALSE(log.tail_problem().empty());
 }
 
 TEST(RecordReader, BytesAfterTheEndMarkerAreReported) {
