@@ -28,9 +28,14 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
+# The sanitizer build (`make sanitize`) leaves out what it does not test: the
+# monitor's browser UI (an npm build) and the FPGA cores (Verilator, yosys).
+option(CADMUS_BUILD_WEB "Build the monitor's browser UI with npm" ON)
+option(CADMUS_BUILD_HW "Build and test the FPGA cores (hw/)" ON)
+
 add_subdirectory(src)
 add_subdirectory(apps/cadmus)
-if(EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt)
+if(CADMUS_BUILD_WEB AND EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt)
   add_subdirectory(web)  # the monitor's browser UI, built with npm when it is there
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
@@ -38,7 +43,9 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
 endif()
 
 include(CTest)
-add_subdirectory(hw)  # the FPGA cores (hw/README.md): Verilator tests, iCE40 bitstream
+if(CADMUS_BUILD_HW)
+  add_subdirectory(hw)  # the FPGA cores (hw/README.md): Verilator tests, iCE40 bitstream
+endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(fuzz)  # fuzz targets: libFuzzer in `make sanitize`, corpus replays here

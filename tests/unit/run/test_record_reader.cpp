@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include "cadmus/error.hpp"
@@ -272,6 +274,21 @@ TEST(RecordReader, AKindOutOfRangeIsAnErrorEvenWithAGoodChecksum) {
   write_bytes(dir / "kind.log", bytes, bytes.size());
   expect_header_error(dir / "kind.log",
                       "column 0 ('c0'): kind 9 is not one of 0..6 at offset " + std::to_string(at));
+}
+
+TEST(RecordReader, AHeaderStepThatIsNotAPositivePeriodIsRefused) {
+  ScratchDir dir;
+  const auto clean = bytes_of(write_log(dir));
+  const std::size_t header = header_bytes(clean);
+  for (const double step : {0.0, -1e-3, std::nan("")}) {
+    auto bytes = clean;
+    std::memcpy(bytes.data() + log_preamble_bytes, &step, sizeof step);  // the body's first field
+    const auto* block = reinterpret_cast<const unsigned char*>(bytes.data());
+    const std::uint32_t crc = crc32({block, header - 4});
+    for (int i = 0; i < 4; ++i) bytes[header - 4 + i] = static_cast<char>(crc >> (8 * i));
+    write_bytes(dir / "step.log", bytes, bytes.size());
+    expect_header_error(dir / "step.log", "not a positive finite period at offset 16");
+  }
 }
 
 }  // namespace
