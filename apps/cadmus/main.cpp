@@ -70,7 +70,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--check", check_only, "a scenario: check it and its plant, do not run");
   bool monitor = false;
   int monitor_port = -1;
-  run_cmd->add_flag("--monitor", monitor, "a scenario: serve the browser monitor on 127.0.0.1");
+  run_cmd->add_flag("--monitor", monitor,
+                    "a scenario: serve the browser monitor, on 127.0.0.1 unless the scenario's monitor.bind names another address");
   run_cmd->add_option("--monitor-port", monitor_port, "a scenario: the monitor's port (0: any free)");
   run_cmd->add_flag("--quiet", run.quiet, "no progress line");
   std::string score_json;

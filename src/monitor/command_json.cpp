@@ -90,33 +90,6 @@ std::optional<Refusal> read_element(const json& body, const plant::VariableInfo&
   return std::nullopt;
 }
 
-// The values a variable of `type` can hold: converting anything else is undefined.
-std::pair<double, double> type_range(plant::Type type) {
-  using plant::Type;
-  switch (type) {
-    case Type::f32:
-      return {-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
-    case Type::f64:
-      return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-    case Type::i8:
-      return {-128.0, 127.0};
-    case Type::i16:
-      return {-32768.0, 32767.0};
-    case Type::i32:
-      return {-2147483648.0, 2147483647.0};
-    case Type::i64:
-      return {-9.2233720368547748e18, 9.2233720368547748e18};
-    case Type::u8:
-      return {0.0, 255.0};
-    case Type::u16:
-      return {0.0, 65535.0};
-    case Type::u32:
-      return {0.0, 4294967295.0};
-    case Type::u64:
-      return {0.0, 1.8446744073709550e19};
-  }
-  return {0.0, 0.0};
-}
 
 std::optional<Refusal> settable(const plant::VariableInfo& v) {
   switch (v.kind) {
@@ -154,14 +127,16 @@ ParsedCommand parse_set(const json& body, bool offset,
   if (auto r = settable(v)) return refuse(r->status, r->reason);
   if (auto r = read_element(body, v, c.element)) return refuse(r->status, r->reason);
   if (auto r = read_value(body, c.value)) return refuse(r->status, r->reason);
-  const auto [lo, hi] = type_range(v.type);
-  // An input outside its declared range would be clamped by the plant: say so instead.
-  const double min = offset ? lo : std::max(lo, v.min), max = offset ? hi : std::min(hi, v.max);
-  if (c.value < min || c.value > max) {
-    return refuse(422,
-                  fmt::format("{} {} is outside {}'s range [{}, {}]", offset ? "offset" : "value",
-                              c.value, element_name(v, c.element), min, max));
+  // A value the variable cannot take is refused, never clamped: the same rule
+  // as --set, the scenario and the run API. An offset's result is the plant's
+  // to hold; the offset itself must fit the storage type.
+  const auto [lo, hi] = plant::storage_range(v.type);
+  if (offset && (c.value < lo || c.value > hi)) {
+    return refuse(422, fmt::format("offset {} is outside {}'s range [{}, {}]", c.value,
+                                   element_name(v, c.element), lo, hi));
   }
+  if (const auto problem = plant::range_problem(v, c.value); !offset && !problem.empty())
+    return refuse(422, "value for " + element_name(v, c.element) + ": " + problem);
   return accept(c, fmt::format("{} {} {} {}", offset ? "offset" : "set", element_name(v, c.element),
                                offset ? "by" : "=", c.value));
 }

@@ -6,6 +6,7 @@
 
 #include <utility>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,41 @@
 #include "cadmus/error.hpp"
 
 namespace cadmus::plant {
+
+std::pair<double, double> storage_range(Type type) noexcept {
+  switch (type) {
+    case Type::f32:
+      return {-std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+    case Type::f64:
+      return {-std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+    case Type::i8:
+      return {-128.0, 127.0};
+    case Type::i16:
+      return {-32768.0, 32767.0};
+    case Type::i32:
+      return {-2147483648.0, 2147483647.0};
+    case Type::i64:
+      return {-9.2233720368547748e18, 9.2233720368547748e18};
+    case Type::u8:
+      return {0.0, 255.0};
+    case Type::u16:
+      return {0.0, 65535.0};
+    case Type::u32:
+      return {0.0, 4294967295.0};
+    case Type::u64:
+      return {0.0, 1.8446744073709550e19};
+  }
+  return {0.0, 0.0};
+}
+
+std::string range_problem(const VariableInfo& info, double value) {
+  const auto [lo, hi] = storage_range(info.type);
+  const double min = std::max(lo, info.min), max = std::min(hi, info.max);
+  if (value >= min && value <= max) return {};
+  char text[160];
+  std::snprintf(text, sizeof text, "%g is outside the range [%g, %g]", value, min, max);
+  return std::string(text) + (info.unit.empty() ? "" : " " + info.unit);
+}
 
 std::string_view to_string(Kind kind) noexcept {
   switch (kind) {

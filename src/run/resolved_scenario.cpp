@@ -43,6 +43,7 @@ class Resolver {
   std::optional<ConditionCheck> resolve(const scenario::Condition& c) { return condition(c); }
 
  private:
+  bool in_range(const VariableRef& v, double value, const std::string& role);
   std::optional<plant::Handle> lookup(const VariableRef& v, std::vector<Kind> kinds,
                                       const std::string& role);
   void overrides();
@@ -95,11 +96,25 @@ std::optional<plant::Handle> Resolver::lookup(const VariableRef& v, std::vector<
   return plant_.handle(index, v.element);
 }
 
+// A value the scenario gives a variable, against the variable's range (the
+// rule --set, the run API and the monitor follow too).
+bool Resolver::in_range(const VariableRef& v, double value, const std::string& role) {
+  for (const auto& info : plant_.variables()) {
+    if (info.name != v.name) continue;
+    const auto problem = plant::range_problem(info, value);
+    if (problem.empty()) return true;
+    d_.error(v.where, role + ": " + v.text() + " = " + problem);
+    return false;
+  }
+  return true;  // an unknown name is lookup()'s to report
+}
+
 // Parameters first, then a reset, so that models built from parameters (a
 // seed, a size) are built from the scenario's values; then states and inputs.
 void Resolver::overrides() {
   for (const auto& o : spec_.parameters) {
-    if (auto h = lookup(o.variable, {Kind::parameter}, "override")) h->set(o.value);
+    if (auto h = lookup(o.variable, {Kind::parameter}, "override"); h && in_range(o.variable, o.value, "override"))
+      h->set(o.value);
   }
   try {
     plant_.reset();
@@ -112,7 +127,8 @@ void Resolver::overrides() {
       {&spec_.inputs, {Kind::input}}};
   for (const auto& [list, kinds] : sections) {
     for (const auto& o : *list) {
-      if (auto h = lookup(o.variable, kinds, "override")) h->set(o.value);
+      if (auto h = lookup(o.variable, kinds, "override"); h && in_range(o.variable, o.value, "override"))
+        h->set(o.value);
     }
   }
 }
@@ -259,6 +275,7 @@ void Resolver::events(ResolvedScenario& r) {
                                : std::vector<Kind>{Kind::state, Kind::variable, Kind::parameter};
         const auto t = lookup(a.variable, kinds, "event");
         if (!t) continue;
+        if (a.kind == ActionKind::set && !in_range(a.variable, a.value, "event")) continue;
         ra.target = *t;
       } else if (a.kind == ActionKind::scale_disturbance) {
         const auto it = std::find_if(spec_.disturbances.begin(), spec_.disturbances.end(),

@@ -67,10 +67,7 @@ void check_assignment(const plant::Plant& plant, const Assignment& a, const std:
                                info.kind == plant::Kind::constant ? "; declare it as a parameter" : ""));
   }
   if (!std::isfinite(a.value)) refuse(origin, fmt::format("{} is not a finite number", a.value));
-  if (a.value < info.min || a.value > info.max) {
-    refuse(origin, fmt::format("{:g} is outside the range [{:g}, {:g}]{}", a.value, info.min, info.max,
-                               info.unit.empty() ? "" : " " + info.unit));
-  }
+  if (const auto problem = plant::range_problem(info, a.value); !problem.empty()) refuse(origin, problem);
 }
 
 }  // namespace cadmus

@@ -96,6 +96,22 @@ TEST_F(SessionTest, RunsUntilAConditionHolds) {
   EXPECT_NE(std::string(unknown.what()).find("speed"), std::string::npos) << unknown.what();
 }
 
+TEST_F(SessionTest, AScenarioValueOutsideItsRangeIsRefusedAtItsLine) {
+  // The same rule as --set and set(): an override or an event's set outside the
+  // declared range is an error at the scenario's line, never clamped.
+  const auto input = error_of([&] { (void)offline("inputs: {torque_command: 50}\n"); });
+  EXPECT_NE(std::string(input.what()).find(":4:"), std::string::npos) << input.what();
+  EXPECT_NE(std::string(input.what()).find("override: torque_command = 50 is outside the range [-35, 35] N m"),
+            std::string::npos)
+      << input.what();
+  const auto event = error_of([&] { (void)offline("events:\n  - {at: 0.5, set: {torque_command: -40}}\n"); });
+  EXPECT_NE(std::string(event.what()).find(":5:"), std::string::npos) << event.what();
+  EXPECT_NE(std::string(event.what()).find("event: torque_command = -40 is outside the range [-35, 35] N m"),
+            std::string::npos)
+      << event.what();
+  EXPECT_NO_THROW((void)offline("inputs: {torque_command: 35}\n"));  // the range's ends are in it
+}
+
 TEST_F(SessionTest, RefusesWhatCannotBeSetAndSaysWhy) {
   auto s = offline();
   EXPECT_EQ(s.variable("torque_command").unit, "N m");

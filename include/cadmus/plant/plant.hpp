@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "cadmus/plant/plant_abi.h"
@@ -27,9 +28,18 @@ struct VariableInfo {
   Kind kind;
   Type type;
   std::size_t length;  // 1 for a scalar
-  double min;          // an input's allowed range; -inf/+inf otherwise
+  double min;          // an input's or parameter's allowed range; -inf/+inf otherwise
   double max;
 };
+
+// The values a variable of this storage type holds: converting anything else is undefined.
+[[nodiscard]] std::pair<double, double> storage_range(Type type) noexcept;
+
+// The one range rule for every way a value is given (--set, a scenario's
+// overrides and events, the run API, the monitor): the declared range within
+// what the storage type holds. "40 is outside the range [-35, 35] N m", or
+// empty when the value is within it. Never clamped.
+[[nodiscard]] std::string range_problem(const VariableInfo& info, double value);
 
 // One element of one variable, read and written as a double.
 class Handle {

@@ -127,8 +127,8 @@ TEST_F(UdpClient, StaleReplyIsSkippedWithoutResending) {
 
 TEST_F(UdpClient, EndlessGarbageEndsTheAttemptAndResends) {
   // CADMUS_UDP_MAX_DISCARDS + 1 unusable datagrams end the first attempt.
-  const int garbage = static_cast<int>(CADMUS_UDP_MAX_DISCARDS) + 1;
-  socket.script = [garbage](int call, const std::vector<Bytes>& sent) {
+  constexpr int garbage = static_cast<int>(CADMUS_UDP_MAX_DISCARDS) + 1;
+  socket.script = [](int call, const std::vector<Bytes>& sent) {
     return call < garbage ? Bytes{0x00, 0x01, 0x02} : answer(sent);
   };
   ASSERT_EQ(cadmus_udp_exchange(&client, &req, &reply), CADMUS_OK);
