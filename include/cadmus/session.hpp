@@ -89,6 +89,32 @@ class Session {
   // has started, each set is applied as an API event and reported.
   void set(std::string_view name, double value);
 
+  // The monitor's other changes, between steps, each checked as the monitor
+  // checks it (a cadmus::Error, validation, saying why) and, once the run has
+  // started, an API event of the run. offset() adds to what set() may set;
+  // scale_disturbance() multiplies the scale of the source that feeds a
+  // disturbance; sensor_fault() falsifies what a sensor register sends the
+  // controller: kind "bias" (adds value), "gain" (multiplies), "frozen"
+  // (holds the last value), "noise" (adds normal noise of standard deviation
+  // value) or "none" (clears). The last two need the run's bindings, so
+  // before the run they start it.
+  void offset(std::string_view name, double delta);
+  void scale_disturbance(std::string_view name, double factor);
+  void sensor_fault(int register_id, std::string_view kind, double value = 0.0);
+
+  // The scenario's sensor registers, which sensor_fault() may falsify.
+  struct SensorRegister {
+    int id = 0;
+    std::string name;      // the register's name in the scenario, or ""
+    std::string variable;  // what it reads: "omega", "taps[2]"
+  };
+  [[nodiscard]] std::vector<SensorRegister> sensor_registers() const;
+  // A sensor register by its id ("1"), its name or the variable it reads;
+  // throws cadmus::Error (validation) listing the scenario's sensor registers.
+  [[nodiscard]] int sensor_register(std::string_view name) const;
+  // The clock the run steps by: "offline", "realtime", "scaled" or "lockstep".
+  [[nodiscard]] std::string clock() const;
+
   // What each record carries: [time_s, columns...].
   [[nodiscard]] const run::RecordLayout& layout() const noexcept;
   // Before the run starts: another sink for every record and event, and a

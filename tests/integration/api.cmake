@@ -27,3 +27,9 @@ add_test(NAME layers_reverse_include
   COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layers/reverse_include.py
           ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(layers_reverse_include PROPERTIES LABELS unit)
+
+# The monitor's changes (offset, scale, sensor fault) through the API.
+cadmus_test(test_session_commands integration api/test_session_commands.cpp)
+target_compile_definitions(test_session_commands PRIVATE
+  CADMUS_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/plant-cache")
+add_dependencies(test_session_commands cadmus_reference_controller)
