@@ -37,6 +37,11 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/firmware/CMakeLists.txt)
   add_subdirectory(firmware)  # the controller-side C99 library and reference controller
 endif()
 
+option(CADMUS_BUILD_PYTHON "Build the Python module (docs/python.md)" ON)
+if(CADMUS_BUILD_PYTHON)
+  add_subdirectory(python)  # the `cadmus` Python module over the run API
+endif()
+
 include(CTest)
 add_subdirectory(hw)  # the FPGA cores (hw/README.md): Verilator tests, iCE40 bitstream
 if(BUILD_TESTING)

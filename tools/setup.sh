@@ -14,6 +14,7 @@ packages=(
   libcli11-dev libfmt-dev                 # command line, formatting
   libyaml-cpp-dev                         # plant and scenario files, with line marks
   python3 python3-numpy python3-scipy     # independent references in tests
+  python3-dev pybind11-dev python3-pybind11 python3-pytest python3-matplotlib  # the Python module, its tests, the cookbook
   libmatio-dev zlib1g-dev                 # MAT export; the recording's chunk checksums
   octave                                  # octave-cli loads the MAT exports in tests
   nlohmann-json3-dev                      # the monitor's JSON (header-only)
