@@ -3,6 +3,7 @@
 // and units, and its events as a list (docs/recording.md, docs/python.md).
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 #include <string>
@@ -152,7 +153,7 @@ void bind_recording(py::module_& m) {
         return "<Recording " + r.path + ": " + std::to_string(r.data.shape(0)) + " records of " +
                std::to_string(r.names.size()) + " columns, " + std::to_string(r.events.size()) + " events>";
       });
-  m.def("read_recording", [](const std::string& path) { return read(path); }, py::arg("path"),
+  m.def("read_recording", [](const fs::path& path) { return read(path); }, py::arg("path"),
         "Reads a binary log (a .cadlog, or the recording a run asked for: run.csv reads run.csv.cadlog).");
 }
 

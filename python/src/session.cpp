@@ -124,7 +124,7 @@ SessionOptions options_from(PySession& p, py::kwargs kwargs) {
   return o;
 }
 
-std::unique_ptr<PySession> open_file(const std::string& path, bool plant_offline, py::kwargs kwargs) {
+std::unique_ptr<PySession> open_file(const std::filesystem::path& path, bool plant_offline, py::kwargs kwargs) {
   auto p = std::make_unique<PySession>();
   auto o = options_from(*p, std::move(kwargs));
   o.plant_offline = plant_offline;
@@ -132,7 +132,7 @@ std::unique_ptr<PySession> open_file(const std::string& path, bool plant_offline
   return p;
 }
 
-std::unique_ptr<PySession> open_text(const std::string& yaml, const std::string& folder, py::kwargs kwargs) {
+std::unique_ptr<PySession> open_text(const std::string& yaml, const std::filesystem::path& folder, py::kwargs kwargs) {
   auto p = std::make_unique<PySession>();
   auto o = options_from(*p, std::move(kwargs));
   blocking(*p, [&] { p->session.emplace(Session::open_text(yaml, folder, std::move(o))); });
@@ -286,13 +286,13 @@ void bind_session(py::module_& m) {
   bind_changes(c);
   bind_stepping(c);
   bind_end(c);
-  m.def("open", [](const std::string& path, py::kwargs kwargs) { return open_file(path, false, std::move(kwargs)); },
+  m.def("open", [](const std::filesystem::path& path, py::kwargs kwargs) { return open_file(path, false, std::move(kwargs)); },
         py::arg("path"), "Opens a scenario file; keyword arguments override it (docs/python.md).");
-  m.def("open_plant", [](const std::string& path, py::kwargs kwargs) { return open_file(path, true, std::move(kwargs)); },
+  m.def("open_plant", [](const std::filesystem::path& path, py::kwargs kwargs) { return open_file(path, true, std::move(kwargs)); },
         py::arg("path"), "Opens a plant file alone, offline, every variable recorded.");
-  m.def("open_text", [](const std::string& yaml, const std::string& folder, py::kwargs kwargs) {
+  m.def("open_text", [](const std::string& yaml, const std::filesystem::path& folder, py::kwargs kwargs) {
         return open_text(yaml, folder, std::move(kwargs));
-      }, py::arg("yaml"), py::arg("folder") = ".", "Opens a scenario written in memory; paths in it are from `folder`.");
+      }, py::arg("yaml"), py::arg("folder") = std::filesystem::path("."), "Opens a scenario written in memory; paths in it are from `folder`.");
 }
 
 }  // namespace cadmus::python
