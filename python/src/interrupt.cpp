@@ -36,6 +36,7 @@ InterruptWatch::InterruptWatch(std::atomic<bool>& flag) noexcept {
   for (int i = 0; i < 2; ++i) {
     struct sigaction current {};
     if (sigaction(watched[i], nullptr, &current) != 0 || !handled_by_python(current)) continue;
+    if ((current.sa_flags & SA_SIGINFO) && current.sa_sigaction == on_signal) continue;  // already ours
     previous[i] = current;
     struct sigaction ours {};
     ours.sa_sigaction = on_signal;

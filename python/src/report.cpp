@@ -52,13 +52,11 @@ void bind_enums(py::module_& m) {
       .value("stopped", run::RunStatus::stopped)
       .value("stalled", run::RunStatus::stalled)
       .value("failed", run::RunStatus::failed)
-      .value("interrupted", run::RunStatus::interrupted)
-      .def("__str__", [](run::RunStatus s) { return std::string(run::to_string(s)); });
+      .value("interrupted", run::RunStatus::interrupted);
   py::enum_<run::EventSource>(m, "EventSource", "Where an applied event came from.")
       .value("scenario", run::EventSource::scenario)
       .value("monitor", run::EventSource::monitor)
-      .value("api", run::EventSource::api)
-      .def("__str__", [](run::EventSource s) { return std::string(run::to_string(s)); });
+      .value("api", run::EventSource::api);
 }
 
 void bind_parts(py::module_& m) {

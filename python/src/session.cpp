@@ -51,30 +51,34 @@ Session& session_of(PySession& p) {
 // `f` with the GIL released; a signal that arrives meanwhile ends the run
 // cleanly and, when Python's handler raises (KeyboardInterrupt), the session
 // is finished (its recording closed) before the exception goes on.
-template <class F>
-auto blocking(PySession& p, F&& f) -> decltype(f()) {
+void blocking_void(PySession& p, const std::function<void()>& f) {
   std::optional<InterruptWatch> watch;
   if (in_main_thread()) watch.emplace(*p.interrupt);
-  if constexpr (std::is_void_v<decltype(f())>) {
-    {
+  {
+    py::gil_scoped_release release;
+    f();
+  }
+  watch.reset();
+  if (PyErr_CheckSignals() != 0) {
+    py::error_already_set raised;
+    if (p.session) {
       py::gil_scoped_release release;
-      f();
-    }
-    watch.reset();
-    if (PyErr_CheckSignals() != 0) {
-      py::error_already_set raised;
-      if (p.session) {
-        py::gil_scoped_release release;
-        try {
-          p.session->finish();
-        } catch (...) {  // the signal's exception is the one to raise
-        }
+      try {
+        p.session->finish();
+      } catch (...) {  // the signal's exception is the one to raise
       }
-      throw raised;
     }
+    throw raised;
+  }
+}
+
+template <class F>
+auto blocking(PySession& p, F&& f) -> decltype(f()) {
+  if constexpr (std::is_void_v<decltype(f())>) {
+    blocking_void(p, f);
   } else {
     std::optional<decltype(f())> result;
-    blocking(p, [&] { result.emplace(f()); });
+    blocking_void(p, [&] { result.emplace(f()); });
     return std::move(*result);
   }
 }
