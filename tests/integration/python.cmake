@@ -27,3 +27,12 @@ if(TARGET cadmus_python)
     endif()
   endforeach()
 endif()
+
+# `cmake --install` puts the package on the system python3's path, and it works from there.
+if(TARGET cadmus_python)
+  add_test(NAME python_installed_module
+    COMMAND ${CADMUS_PYTHON} ${PROJECT_SOURCE_DIR}/tests/python/check_install.py ${PROJECT_BINARY_DIR}
+            ${PROJECT_BINARY_DIR}/tests/python/install-stage ${PROJECT_SOURCE_DIR}/scenarios/spindle)
+  set_tests_properties(python_installed_module PROPERTIES LABELS "integration;python"
+    ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/python/plant-cache")
+endif()
