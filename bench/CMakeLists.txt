@@ -74,3 +74,19 @@ add_custom_target(bench_recorder
   DEPENDS cadmus_bench_recorder
   USES_TERMINAL
   COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the log and CSV peer")
+
+# Steps per second of the spindle plant stepped from Python (one step a call, and
+# 1000) against the same through the C++ API, in one run (bench/python_steps.py;
+# BENCHMARKS.md "Python").
+add_executable(cadmus_bench_session_steps session_steps.cpp)
+target_link_libraries(cadmus_bench_session_steps PRIVATE cadmus_session cadmus_warnings)
+if(TARGET cadmus_python)
+  add_custom_target(bench_python
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python_steps.py
+            $<TARGET_FILE:cadmus_bench_session_steps> ${PROJECT_SOURCE_DIR}/scenarios/spindle
+            ${CMAKE_CURRENT_BINARY_DIR}/python_steps.json
+    DEPENDS cadmus_bench_session_steps cadmus_python
+    USES_TERMINAL
+    COMMENT "Benchmarking steps per second from Python against the C++ API")
+endif()

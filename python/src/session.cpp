@@ -24,7 +24,13 @@ struct PySession {
   std::unique_ptr<std::atomic<bool>> interrupt = std::make_unique<std::atomic<bool>>(false);
   std::unique_ptr<std::atomic<bool>> busy = std::make_unique<std::atomic<bool>>(false);
   std::optional<Session> session;
+  bool offline = false;  // the clock: an offline step owes no wait
 };
+
+// A call this short returns before a Ctrl-C would be felt anyway; it skips the
+// signal handlers' swap (two system calls each way), which would cost more than
+// the steps. Python's own handler still raises KeyboardInterrupt when it returns.
+constexpr std::int64_t short_offline_call = 10000;
 
 // Held for a call that touches the session's state; refuses a second one at the same time.
 class Busy {
@@ -51,9 +57,9 @@ Session& session_of(PySession& p) {
 // `f` with the GIL released; a signal that arrives meanwhile ends the run
 // cleanly and, when Python's handler raises (KeyboardInterrupt), the session
 // is finished (its recording closed) before the exception goes on.
-void blocking_void(PySession& p, const std::function<void()>& f) {
+void blocking_void(PySession& p, const std::function<void()>& f, bool may_be_long = true) {
   std::optional<InterruptWatch> watch;
-  if (in_main_thread()) watch.emplace(*p.interrupt);
+  if (may_be_long && in_main_thread()) watch.emplace(*p.interrupt);
   {
     py::gil_scoped_release release;
     f();
@@ -73,12 +79,12 @@ void blocking_void(PySession& p, const std::function<void()>& f) {
 }
 
 template <class F>
-auto blocking(PySession& p, F&& f) -> decltype(f()) {
+auto blocking(PySession& p, F&& f, bool may_be_long = true) -> decltype(f()) {
   if constexpr (std::is_void_v<decltype(f())>) {
-    blocking_void(p, f);
+    blocking_void(p, f, may_be_long);
   } else {
     std::optional<decltype(f())> result;
-    blocking_void(p, [&] { result.emplace(f()); });
+    blocking_void(p, [&] { result.emplace(f()); }, may_be_long);
     return std::move(*result);
   }
 }
@@ -133,6 +139,7 @@ std::unique_ptr<PySession> open_file(const std::filesystem::path& path, bool pla
   auto o = options_from(*p, std::move(kwargs));
   o.plant_offline = plant_offline;
   blocking(*p, [&] { p->session.emplace(Session::open(path, std::move(o))); });
+  p->offline = p->session->clock() == "offline";
   return p;
 }
 
@@ -140,6 +147,7 @@ std::unique_ptr<PySession> open_text(const std::string& yaml, const std::filesys
   auto p = std::make_unique<PySession>();
   auto o = options_from(*p, std::move(kwargs));
   blocking(*p, [&] { p->session.emplace(Session::open_text(yaml, folder, std::move(o))); });
+  p->offline = p->session->clock() == "offline";
   return p;
 }
 
@@ -235,7 +243,7 @@ void bind_stepping(Cls& c) {
       .def("step", [](PySession& p, std::int64_t periods) {
         Busy b(p, "step");
         auto& s = session_of(p);
-        return blocking(p, [&] { return s.step(periods); });
+        return blocking(p, [&] { return s.step(periods); }, !(p.offline && periods <= short_offline_call));
       }, py::arg("periods") = 1)
       .def("run", [](PySession& p) {
         Busy b(p, "run");
