@@ -3,7 +3,9 @@
 offline, no recording) stepped through the Python module, one step a call
 and 1000 a call, against the same through the C++ API (cadmus_bench_session_steps),
 in one run: REPETITIONS rounds, the four cases in a fresh random order each
-round, the median of each reported (BENCHMARKS.md "Python").
+round, the median of each reported, per second of wall time and per second
+of the stepping thread's CPU time (which other work on a loaded machine
+disturbs less) (BENCHMARKS.md "Python").
 
 usage: python_steps.py CPP_BENCH SPINDLE_FOLDER [JSON_OUT]
 env: REPETITIONS (default 7), STEPS (default 200000 per case and round)"""
@@ -28,17 +30,18 @@ def python_case(batch):
     s = cadmus.open_text(SCENARIO, folder)
     s.step(1)  # the start outside the timing, as in the C++ program
     step = s.step
-    t0 = time.perf_counter()
+    c0, t0 = time.thread_time(), time.perf_counter()
     for _ in range(steps // batch):
         step(batch)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.thread_time() - c0
     s.finish()
-    return steps / wall
+    return steps / wall, steps / cpu
 
 
 def cpp_case(batch):
     done = subprocess.run([cpp_bench, folder, str(steps), str(batch)], capture_output=True, text=True, check=True)
-    return float(done.stdout)
+    wall, cpu = done.stdout.split()
+    return float(wall), float(cpu)
 
 
 cases = {
@@ -47,21 +50,26 @@ cases = {
     "C++ API, 1 step a call": lambda: cpp_case(1),
     "C++ API, 1000 steps a call": lambda: cpp_case(1000),
 }
-rates = {name: [] for name in cases}
+rates = {name: {"wall": [], "cpu": []} for name in cases}
 python_case(1000)  # the plant compiled and cached before anything is timed
 for _ in range(repetitions):
     order = list(cases)
     random.shuffle(order)
     for name in order:
-        rates[name].append(cases[name]())
+        wall, cpu = cases[name]()
+        rates[name]["wall"].append(wall)
+        rates[name]["cpu"].append(cpu)
 
-medians = {name: statistics.median(r) for name, r in rates.items()}
+medians = {name: {k: statistics.median(v) for k, v in r.items()} for name, r in rates.items()}
 print(f"{repetitions} rounds of {steps} steps per case; median steps per second (min .. max):")
-for name, r in rates.items():
-    print(f"  {name:28s} {medians[name]:14,.0f}   ({min(r):,.0f} .. {max(r):,.0f})")
-print(f"  python / C++, 1 step a call:     {medians['python, 1 step a call'] / medians['C++ API, 1 step a call']:.3f}")
-print(f"  python / C++, 1000 steps a call: "
-      f"{medians['python, 1000 steps a call'] / medians['C++ API, 1000 steps a call']:.3f}")
+for clock in ("cpu", "wall"):
+    print(f" per second of {'the stepping thread' + chr(39) + 's CPU time' if clock == 'cpu' else 'wall time'}:")
+    for name, r in rates.items():
+        v = r[clock]
+        print(f"  {name:28s} {medians[name][clock]:14,.0f}   ({min(v):,.0f} .. {max(v):,.0f})")
+    for batch in ("1 step", "1000 steps"):
+        ratio = medians[f"python, {batch} a call"][clock] / medians[f"C++ API, {batch} a call"][clock]
+        print(f"  python / C++, {batch} a call: {ratio:.3f}")
 if out:
     with open(out, "w") as f:
         json.dump({"steps": steps, "repetitions": repetitions, "rates": rates, "medians": medians}, f, indent=1)
