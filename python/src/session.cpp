@@ -152,8 +152,10 @@ std::unique_ptr<PySession> open_text(const std::string& yaml, const std::filesys
 }
 
 int register_of(Session& s, const py::object& which) {
-  if (py::isinstance<py::int_>(which)) return which.cast<int>();
-  return s.sensor_register(which.cast<std::string>());
+  if (py::isinstance<py::int_>(which) && !py::isinstance<py::bool_>(which)) return which.cast<int>();
+  if (py::isinstance<py::str>(which)) return s.sensor_register(which.cast<std::string>());
+  throw py::type_error("register: a sensor register's id (int), or its name or variable (str), not " +
+                       std::string(py::str(py::type::of(which).attr("__name__"))));
 }
 
 void bind_variable(py::module_& m) {

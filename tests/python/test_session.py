@@ -106,6 +106,8 @@ def test_scale_removes_a_disturbance_and_a_fault_needs_a_sensor_register():
         scaled.fault(1, "bias", 1.0)
     with pytest.raises(cadmus.ValidationError, match="no such sensor register"):
         scaled.fault("omega", "bias", 1.0)
+    with pytest.raises(TypeError, match="not float"):
+        scaled.fault(1.5, "bias", 1.0)
 
 
 def test_a_refused_value_says_why_as_the_command_line_does(tmp_path):
