@@ -121,6 +121,15 @@ cadmus_layer(session SOURCES ${session_sources}
   DEPENDS monitor run LIBS fmt::fmt)
 target_compile_definitions(cadmus_session PRIVATE CADMUS_WEB_ROOT="${PROJECT_BINARY_DIR}/web/dist")
 
+# campaign: many runs of one scenario (docs/campaigns.md): the campaign file,
+# the runs' seeds and results, the local worker pool and the Slurm backend.
+sources_of(campaign_sources campaign/*.cpp)
+cadmus_layer(campaign SOURCES ${campaign_sources}
+  PUBLIC_HEADERS campaign
+  PRIVATE_DIRS campaign
+  DEPENDS session LIBS yaml-cpp fmt::fmt)
+
 # Tests and benchmarks reach into every layer, private headers included.
 add_library(cadmus_all INTERFACE)
-target_link_libraries(cadmus_all INTERFACE cadmus_session cadmus_session_private)
+target_link_libraries(cadmus_all INTERFACE cadmus_session cadmus_session_private
+  cadmus_campaign cadmus_campaign_private)

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "cadmus/error.hpp"
+#include "campaign_command.hpp"
 #include "demo_spindle.hpp"
 #include "export_command.hpp"
 #include "generate_cutting_forces.hpp"
@@ -91,6 +92,37 @@ int main(int argc, char** argv) {
   grade_cmd->add_option("--out-dir", grade.out_dir, "logs, recordings and the scorecard (default grade-NAME)");
   grade_cmd->add_option("--title", grade.title, "a heading for the scorecard, e.g. the student's name");
 
+  cadmus::app::CampaignOptions campaign;
+  auto* campaign_cmd = app.add_subcommand(
+      "campaign", "run a campaign (many runs of a scenario) here or on Slurm; write runs.csv and summary.md");
+  campaign_cmd->add_option("FILE", campaign.file, "campaign.yaml (docs/campaigns.md)")->required();
+  campaign_cmd->add_option("--backend", campaign.backend, "local (worker processes here) or slurm (a job array)")
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
+  campaign_cmd->add_option("--jobs", campaign.jobs, "local: runs at a time (default: the cores)")
+      ->check(CLI::PositiveNumber);
+  campaign_cmd->add_flag("--wait", campaign.wait, "slurm: follow the job array until it is done, then write the tables");
+  campaign_cmd->add_option("--chunk", campaign.chunk, "slurm: runs per array task")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  campaign_cmd->add_option("--sbatch-arg", campaign.sbatch_args, "slurm: one more sbatch option (--partition=P, ...)")
+      ->allow_extra_args(false);
+  campaign_cmd->add_option("--poll", campaign.poll_s, "slurm: seconds between squeue calls")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  campaign_cmd->add_flag("--check", campaign.check_only, "check the campaign and its scenario, run nothing");
+  campaign_cmd->add_flag("--quiet", campaign.quiet, "no line per run, no summary printed");
+
+  cadmus::app::CampaignRunOptions campaign_run;
+  auto* campaign_run_cmd =
+      app.add_subcommand("campaign-run", "a campaign's worker: one run, or an array task's chunk");
+  campaign_run_cmd->group("");  // started by `cadmus campaign`, not typed
+  campaign_run_cmd->add_option("FILE", campaign_run.file, "campaign.yaml")->required();
+  campaign_run_cmd->add_option("--run", campaign_run.run, "the run's index (1-based)");
+  campaign_run_cmd->add_option("--batch", campaign_run.batch, "a batch file of run indices");
+  campaign_run_cmd->add_option("--task", campaign_run.task, "the array task (0-based)");
+  campaign_run_cmd->add_option("--chunk", campaign_run.chunk, "runs per task")->check(CLI::PositiveNumber);
+
   cadmus::app::ExportOptions export_options;
   auto* export_cmd = cadmus::app::add_export_subcommand(app, export_options);
 
@@ -108,6 +140,8 @@ int main(int argc, char** argv) {
       return cadmus::app::check_command(plant_file);
     }
     if (grade_cmd->parsed()) return cadmus::app::grade_command(grade);
+    if (campaign_cmd->parsed()) return cadmus::app::campaign_command(campaign);
+    if (campaign_run_cmd->parsed()) return cadmus::app::campaign_run_command(campaign_run);
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
