@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
                         "name=v1,v2,...: a parameter (or seed) to vary; several give every combination");
   grade_cmd->add_option("--out-dir", grade.out_dir, "logs, recordings and the scorecard (default grade-NAME)");
   grade_cmd->add_option("--title", grade.title, "a heading for the scorecard, e.g. the student's name");
+  grade_cmd->add_option("--jobs", grade.jobs, "runs at a time (default 1: a timed run has the machine to itself)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 
   cadmus::app::CampaignOptions campaign;
   auto* campaign_cmd = app.add_subcommand(

@@ -14,16 +14,31 @@ namespace cadmus::campaign {
 namespace {
 
 // The scenario's `score:` names in file order (the scenario itself is
-// checked by Session::open).
-std::vector<std::string> score_names(const std::filesystem::path& scenario, std::vector<std::string>& units) {
+// checked by Session::open), and each one's unit as the run reports it: its
+// own `unit:`, else the scored variable's (none for a fraction).
+std::vector<std::string> score_names(const std::filesystem::path& scenario, const Session& session,
+                                     std::vector<std::string>& units) {
   std::vector<std::string> names;
   try {
     const YAML::Node root = YAML::LoadFile(scenario.string());
-    if (const auto s = root["score"]; s && s.IsMap()) {
-      for (const auto& i : s) {
-        names.push_back(i.first.as<std::string>());
-        units.push_back(i.second.IsMap() && i.second["unit"] ? i.second["unit"].as<std::string>() : "");
+    const auto s = root["score"];
+    if (!s || !s.IsMap()) return names;
+    for (const auto& i : s) {
+      names.push_back(i.first.as<std::string>());
+      std::string unit;
+      if (i.second.IsMap() && i.second["unit"]) {
+        unit = i.second["unit"].as<std::string>();
+      } else if (i.second.IsMap()) {
+        for (const char* k : {"mean", "rms", "max_abs", "max", "min"}) {
+          if (i.second[k]) {
+            try {
+              unit = session.variable(i.second[k].as<std::string>()).unit;
+            } catch (const Error&) {
+            }
+          }
+        }
       }
+      units.push_back(unit);
     }
   } catch (const YAML::Exception&) {
   }
@@ -122,7 +137,7 @@ void check_against_scenario(scenario::SectionReader& r, const YAML::Node& root, 
   // The scenario's own problems come as its own file:line diagnostics.
   auto session = Session::open(c.scenario, base_options(c));
   std::vector<std::string> units;
-  const auto scores = score_names(c.scenario, units);
+  const auto scores = score_names(c.scenario, session, units);
   for (const auto& a : c.grid) check_axis(r, key_of(root["grid"], a.name), a, session, c);
   for (const auto& d : c.random) check_draw(r, key_of(root["random"], d.name), d, session, c);
   if (!root["metrics"]) {
