@@ -73,6 +73,7 @@ int finish(const campaign::Campaign& c, const std::vector<campaign::RunPlan>& pl
 }
 
 int local(const CampaignOptions& o, const campaign::Campaign& c, const std::vector<campaign::RunPlan>& plans) {
+  install_stop_handlers();
   const auto pending = campaign::pending_runs(c, plans);
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   fmt::print("campaign {}: {} runs, {} to do ({} already complete), {} at a time\n", c.file.string(), plans.size(),
@@ -84,7 +85,6 @@ int local(const CampaignOptions& o, const campaign::Campaign& c, const std::vect
   pool.on_result = [&](const campaign::RunResult& r, std::size_t done, std::size_t total) {
     if (!o.quiet) print_result(c, r, done, total);
   };
-  install_stop_handlers();
   campaign::run_pool(c, pending, worker_for(c), pool);
   const int status = finish(c, plans, o.quiet);
   if (stop_requested.load()) {
@@ -129,9 +129,9 @@ int campaign_command(const CampaignOptions& o) {
 }
 
 int campaign_run_command(const CampaignRunOptions& o) {
-  const auto c = campaign::read_campaign(o.file);
+  install_stop_handlers();  // first: an interruption while reading still ends cleanly
+  const auto c = campaign::read_campaign(o.file, false);
   const auto plans = campaign::plan_runs(c);
-  install_stop_handlers();
   if (o.run > 0) {
     if (o.run > plans.size()) {
       throw Error(ErrorCode::invalid_argument, fmt::format("{} plans {} runs; there is no run {}", o.file, plans.size(), o.run));

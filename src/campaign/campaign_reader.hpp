@@ -21,6 +21,6 @@ void read_metrics(scenario::SectionReader& r, const YAML::Node& n, Campaign& c);
 void read_rules(scenario::SectionReader& r, const YAML::Node& n, Campaign& c);
 // check_names.cpp: every parameter, value and metric against the scenario
 // and its plant (the scenario opened once, nothing started).
-void check_against_scenario(scenario::SectionReader& r, const YAML::Node& root, Campaign& c);
+void check_against_scenario(scenario::SectionReader& r, const YAML::Node& root, Campaign& c, bool check_values);
 
 }  // namespace cadmus::campaign

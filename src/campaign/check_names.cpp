@@ -66,7 +66,8 @@ void check_seed_values(scenario::SectionReader& r, const YAML::Node& key, const 
   }
 }
 
-void check_axis(scenario::SectionReader& r, const YAML::Node& key, const Axis& a, const Session& s, const Campaign& c) {
+void check_axis(scenario::SectionReader& r, const YAML::Node& key, const Axis& a, const Session& s, const Campaign& c,
+                bool check_values) {
   if (a.name == "seed") return check_seed_values(r, key, a);
   try {
     (void)s.variable(a.name);
@@ -74,6 +75,7 @@ void check_axis(scenario::SectionReader& r, const YAML::Node& key, const Axis& a
     r.error(key, "grid parameter '" + a.name + "': " + first_line(e.what()));
     return;
   }
+  if (!check_values) return;
   for (const auto& v : a.values) {
     auto o = base_options(c);
     o.sets = {a.name + "=" + v};
@@ -85,13 +87,15 @@ void check_axis(scenario::SectionReader& r, const YAML::Node& key, const Axis& a
   }
 }
 
-void check_draw(scenario::SectionReader& r, const YAML::Node& key, const Draw& d, const Session& s, const Campaign& c) {
+void check_draw(scenario::SectionReader& r, const YAML::Node& key, const Draw& d, const Session& s, const Campaign& c,
+                bool check_values) {
   try {
     const auto& info = s.variable(d.name);
     if (d.kind == Draw::Kind::uniform && (d.a < info.min || d.b > info.max)) {
       r.error(key, "random parameter '" + d.name + "': [" + std::to_string(d.a) + ", " + std::to_string(d.b) +
                        "] reaches outside its range [" + std::to_string(info.min) + ", " + std::to_string(info.max) + "]");
     }
+    if (!check_values) return;
     // A value it may take, tried as a run would set it (a constant is refused).
     auto o = base_options(c);
     o.sets = {d.name + "=" + fmt::format("{:.17g}", d.a)};
@@ -133,13 +137,13 @@ YAML::Node key_of(const YAML::Node& section, const std::string& name) {
 
 }  // namespace
 
-void check_against_scenario(scenario::SectionReader& r, const YAML::Node& root, Campaign& c) {
+void check_against_scenario(scenario::SectionReader& r, const YAML::Node& root, Campaign& c, bool check_values) {
   // The scenario's own problems come as its own file:line diagnostics.
   auto session = Session::open(c.scenario, base_options(c));
   std::vector<std::string> units;
   const auto scores = score_names(c.scenario, session, units);
-  for (const auto& a : c.grid) check_axis(r, key_of(root["grid"], a.name), a, session, c);
-  for (const auto& d : c.random) check_draw(r, key_of(root["random"], d.name), d, session, c);
+  for (const auto& a : c.grid) check_axis(r, key_of(root["grid"], a.name), a, session, c, check_values);
+  for (const auto& d : c.random) check_draw(r, key_of(root["random"], d.name), d, session, c, check_values);
   if (!root["metrics"]) {
     for (const auto& s : scores) c.metrics.push_back({s, Metric::Kind::score, s, 0.0, 0.0, 1e300, {}, {}});
   }

@@ -32,6 +32,7 @@ struct Running {
   const RunPlan* plan = nullptr;
   clock_type::time_point started;
   bool timed_out = false;
+  bool stopped = false;  // ended because the campaign was interrupted
   clock_type::time_point term_sent;
 };
 
@@ -78,6 +79,9 @@ RunResult outcome(const Campaign& c, const Running& r, int status) {
   if (r.timed_out) {
     out.status = "timeout";
     out.reason = fmt::format("no end after {:g} s of wall time; ended", c.timeout_s);
+  } else if (r.stopped) {
+    out.status = "interrupted";
+    out.reason = "the campaign was interrupted; the worker " + ending(status) + " without a result";
   } else {
     out.status = "crashed";
     out.reason = "the worker " + ending(status) + " without a result";
@@ -91,6 +95,7 @@ void watch_timeout(const Campaign& c, Running& r, bool stopping) {
   const bool late = c.timeout_s > 0.0 && now - r.started > std::chrono::duration<double>(c.timeout_s);
   if ((late || stopping) && r.term_sent == clock_type::time_point{}) {
     r.timed_out = late;
+    r.stopped = !late;
     r.term_sent = now;
     kill(r.pid, SIGTERM);
   } else if (r.term_sent != clock_type::time_point{} && now - r.term_sent > std::chrono::seconds(5)) {
@@ -121,12 +126,13 @@ std::vector<RunResult> run_pool(const Campaign& c, const std::vector<RunPlan>& p
     while (!stopping && next < plans.size() && running.size() < jobs) {
       const RunPlan& p = plans[next++];
       fs::remove(result_path(c, p.index));  // a failed attempt's result must not stand for this one
-      running.push_back({spawn(c, p, worker), &p, clock_type::now(), false, {}});
+      running.push_back({spawn(c, p, worker), &p, clock_type::now(), false, false, {}});
     }
     if (stopping && running.empty()) break;
     bool reaped = false;
     for (auto it = running.begin(); it != running.end();) {
       int status = 0;
+      if (stopping) it->stopped = it->stopped || !it->timed_out;
       if (waitpid(it->pid, &status, WNOHANG) == it->pid) {
         const std::size_t slot = static_cast<std::size_t>(it->plan - plans.data());
         results[slot] = outcome(c, *it, status);

@@ -96,7 +96,7 @@ void read_single_values(scenario::SectionReader& r, const YAML::Node& root, Camp
 
 }  // namespace
 
-Campaign read_campaign(const fs::path& file) {
+Campaign read_campaign(const fs::path& file, bool check_values) {
   std::error_code ec;
   const fs::path absolute = fs::absolute(file, ec).lexically_normal();
   plantdef::Diagnostics d(file.string());
@@ -121,7 +121,7 @@ Campaign read_campaign(const fs::path& file) {
   if (const auto n = root["metrics"]) read_metrics(r, n, c);
   if (const auto n = root["pass"]) read_rules(r, n, c);
   if (!d.empty()) throw Error(ErrorCode::validation, d.data());
-  check_against_scenario(r, root, c);
+  check_against_scenario(r, root, c, check_values);
   if (!d.empty()) throw Error(ErrorCode::validation, d.data());
   return c;
 }

@@ -82,8 +82,10 @@ struct Campaign {
 
 // Reads and checks a campaign file: its keys, its grid, draws, metrics and
 // rules, and every parameter and metric name against the scenario and its
-// plant. Throws cadmus::Error with file:line:column diagnostics.
-Campaign read_campaign(const std::filesystem::path& file);
+// plant. Throws cadmus::Error with file:line:column diagnostics. A worker,
+// reading a campaign already checked, passes check_values = false: the
+// names are still checked, but no grid value or draw is tried out.
+Campaign read_campaign(const std::filesystem::path& file, bool check_values = true);
 
 // One planned run: its 1-based index, the values it sets and its seed.
 struct RunPlan {
