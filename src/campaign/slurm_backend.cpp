@@ -172,35 +172,12 @@ std::vector<RunPlan> chunk_of(const Campaign& c, const std::vector<RunPlan>& pla
   return out;
 }
 
-std::string run_slurm(const Campaign& c, const std::vector<RunPlan>& plans, const WorkerCommand& worker,
-                      const SlurmOptions& o) {
-  check_scheduler();
-  std::string job;
-  fs::path batch;
-  if (std::ifstream in(slurm_folder(c) / "job"); in) {
-    std::string b;
-    in >> job;
-    std::getline(in >> std::ws, b);
-    batch = b;
-    if (queued(job).empty()) job.clear();  // that job is over: submit what is left
-  }
-  if (job.empty()) {
-    const auto pending = pending_runs(c, plans);
-    if (pending.empty()) {
-      if (o.on_progress) o.on_progress("every run is complete; nothing submitted");
-      return "";
-    }
-    job = submit(c, pending, worker, o);
-    std::ifstream in(slurm_folder(c) / "job");
-    std::string ignored, b;
-    in >> ignored;
-    std::getline(in >> std::ws, b);
-    batch = b;
-    if (o.on_progress) o.on_progress(fmt::format("submitted job array {} ({} runs, {} a task)", job, pending.size(), o.chunk));
-  } else if (o.on_progress) {
-    o.on_progress("following job " + job + ", already queued for this results folder");
-  }
-  if (!o.wait) return job;
+namespace {
+
+// Until the job has left the queue, a line each time its state changes; then
+// its runs without a result get one saying so.
+void follow(const Campaign& c, const std::vector<RunPlan>& plans, const std::string& job, const fs::path& batch,
+            const SlurmOptions& o) {
   std::string last;
   for (;;) {
     const auto state = queued(job);
@@ -212,6 +189,36 @@ std::string run_slurm(const Campaign& c, const std::vector<RunPlan>& plans, cons
     std::this_thread::sleep_for(std::chrono::duration<double>(o.poll_s));
   }
   mark_missing(c, plans, batch, job, accounting(job));
+}
+
+// The job this results folder last submitted, and its batch file.
+std::pair<std::string, fs::path> last_job(const Campaign& c) {
+  std::ifstream in(slurm_folder(c) / "job");
+  std::string job, batch;
+  if (in >> job) std::getline(in >> std::ws, batch);
+  return {job, batch};
+}
+
+}  // namespace
+
+std::string run_slurm(const Campaign& c, const std::vector<RunPlan>& plans, const WorkerCommand& worker,
+                      const SlurmOptions& o) {
+  check_scheduler();
+  if (const auto [job, batch] = last_job(c); !job.empty() && !queued(job).empty()) {
+    if (o.on_progress) o.on_progress("job " + job + " of this results folder is still queued: following it");
+    if (!o.wait) return job;
+    follow(c, plans, job, batch, o);
+  }
+  const auto pending = pending_runs(c, plans);
+  if (pending.empty()) {
+    if (o.on_progress) o.on_progress("every run is complete; nothing submitted");
+    return "";
+  }
+  const auto job = submit(c, pending, worker, o);
+  if (o.on_progress) {
+    o.on_progress(fmt::format("submitted job array {} ({} runs, {} a task)", job, pending.size(), std::max<std::size_t>(1, o.chunk)));
+  }
+  if (o.wait) follow(c, plans, job, last_job(c).second, o);
   return job;
 }
 
