@@ -62,6 +62,9 @@ cases = [
     ("src/monitor/monitor_server.cpp", "run/executive.hpp", "session/session_impl.hpp"),
     ("src/solve/discretise.cpp", "cadmus/model/friction/coulomb.hpp", "cadmus/plant/plant.hpp"),
     ("apps/cadmus/main.cpp", "cadmus/session.hpp", "run/executive.hpp"),
+    ("src/session/session.cpp", "cadmus/run/run_report.hpp", "cadmus/campaign/campaign.hpp"),
+    ("src/campaign/worker.cpp", "scenario/section_reader.hpp", "campaign_command.hpp"),
+    ("apps/cadmus/campaign_command.cpp", "cadmus/campaign/backends.hpp", "campaign/campaign_reader.hpp"),
 ]
 for source, allowed, forbidden in cases:
     ok, err = compiles(source, allowed)
