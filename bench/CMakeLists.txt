@@ -74,3 +74,13 @@ add_custom_target(bench_recorder
   DEPENDS cadmus_bench_recorder
   USES_TERMINAL
   COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the log and CSV peer")
+
+# Campaign throughput and per-run overhead: cadmus run one after another against the
+# local backend and the Slurm backend on a one-node cluster started for the purpose
+# (bench/run_campaign.py RUNS; BENCHMARKS.md "Campaigns"). A few minutes.
+add_custom_target(bench_campaign
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/run_campaign.py 200 $<TARGET_FILE:cadmus>
+          ${CMAKE_CURRENT_BINARY_DIR}/campaign
+  DEPENDS cadmus
+  USES_TERMINAL
+  COMMENT "Benchmarking campaign throughput, local and Slurm, against cadmus run")
