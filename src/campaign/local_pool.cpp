@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <thread>
 
 #include "cadmus/campaign/backends.hpp"
@@ -86,6 +87,8 @@ RunResult outcome(const Campaign& c, const Running& r, int status) {
     out.status = "crashed";
     out.reason = "the worker " + ending(status) + " without a result";
   }
+  // Said in the run's log too, where whoever looks into the run looks first.
+  std::ofstream(c.results / log_name(c, out.index), std::ios::app) << "cadmus campaign: " << out.status << ": " << out.reason << "\n";
   write_result(c, out);
   return out;
 }

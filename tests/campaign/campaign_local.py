@@ -153,6 +153,8 @@ check("timed out", [r["status"] for r in late_rows] == ["timeout", "timeout"] an
 late_summary = text(os.path.join(work, "late", "summary.md"))
 check("timeout in summary", "## Runs that failed" in late_summary and "runs/run-1.log" in late_summary
       and "no end after 0.5 s" in late_summary, late_summary[-400:])
+check("timeout in its log", "cadmus campaign: timeout: no end after 0.5 s" in
+      text(os.path.join(work, "late", late_rows[0]["log"])))
 broken = write("broken.yaml", "controller: [./no_such_controller, \"{device}\"]\nresults: broken\n")
 p = campaign(broken)
 b_rows = table(os.path.join(work, "broken"))
