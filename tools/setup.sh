@@ -24,6 +24,7 @@ packages=(
   mbpoll python3-pymodbus python3-serial-asyncio  # Modbus masters the tests drive the plant with
   verilator yosys nextpnr-ice40 fpga-icestorm  # hw/: Verilator tests, iCE40 bitstream
   clang libclang-rt-dev                   # make sanitize: ASan, UBSan, TSan, libFuzzer
+  slurm-wlm munge                         # campaigns on Slurm; the test starts its own one-node cluster
 )
 
 missing=()
