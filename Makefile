@@ -45,7 +45,8 @@ export ASAN_OPTIONS ?= detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS ?= print_stacktrace=1:halt_on_error=1
 sanitize-build: setup
 	@CC=clang CXX=clang++ cmake -S . -B $(SAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCADMUS_BUILD_BENCH=OFF -DCADMUS_BUILD_WEB=OFF -DCADMUS_BUILD_HW=OFF -DCADMUS_FUZZ=ON \
+	  -DCADMUS_BUILD_BENCH=OFF -DCADMUS_BUILD_WEB=OFF -DCADMUS_BUILD_HW=OFF -DCADMUS_BUILD_PYTHON=OFF \
+	  -DCADMUS_FUZZ=ON \
 	  -DCMAKE_TARGET_MESSAGES=OFF \
 	  -DCMAKE_C_FLAGS="$(SAN_FLAGS)" -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SAN_LINK)" -DCMAKE_SHARED_LINKER_FLAGS="$(SAN_LINK)" > /dev/null
@@ -65,7 +66,7 @@ TSAN_TESTS ?= Record|Monitor|Udp|Serial|Protoc16|Modbus|Executive|Session|LiveSt
 export TSAN_OPTIONS ?= halt_on_error=1:second_deadlock_stack=1
 tsan: setup
 	@CC=clang CXX=clang++ cmake -S . -B $(TSAN_BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-	  -DCADMUS_BUILD_BENCH=OFF -DCADMUS_BUILD_WEB=OFF -DCADMUS_BUILD_HW=OFF \
+	  -DCADMUS_BUILD_BENCH=OFF -DCADMUS_BUILD_WEB=OFF -DCADMUS_BUILD_HW=OFF -DCADMUS_BUILD_PYTHON=OFF \
 	  -DCMAKE_TARGET_MESSAGES=OFF -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
 	  -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread > /dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) -- --no-print-directory
