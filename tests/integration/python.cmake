@@ -2,6 +2,8 @@
 # python3-pytest on the module in the build tree, over the real links, one ctest
 # per file. Each gets its own plant cache and pytest temporary folder in the build.
 if(TARGET cadmus_python)
+  # pytest makes each --basetemp itself, but not the folder that holds them.
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/tests/python)
   set(python_env
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
     "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/python/plant-cache"
