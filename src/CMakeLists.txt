@@ -113,12 +113,22 @@ cadmus_layer(monitor SOURCES ${monitor_sources}
   PRIVATE_DIRS monitor
   DEPENDS run LIBS fmt::fmt)
 
+# fmi: an FMU (FMI 2.0 or 3.0) unpacked with libzip, its modelDescription.xml
+# read with pugixml, its binary loaded and presented as a plant (docs/fmi.md).
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET GLOBAL libzip)
+find_package(pugixml REQUIRED)
+sources_of(fmi_sources fmi/*.cpp)
+cadmus_layer(fmi SOURCES ${fmi_sources}
+  PUBLIC_HEADERS fmi
+  PRIVATE_DIRS fmi
+  DEPENDS plant LIBS fmt::fmt PkgConfig::LIBZIP pugixml::pugixml ${CMAKE_DL_LIBS})
+
 # session: one run as a library (docs/api.md); what the command line uses.
 sources_of(session_sources session/*.cpp)
 cadmus_layer(session SOURCES ${session_sources}
   PUBLIC_HEADERS session.hpp
   PRIVATE_DIRS session
-  DEPENDS monitor run LIBS fmt::fmt)
+  DEPENDS monitor run fmi LIBS fmt::fmt)
 target_compile_definitions(cadmus_session PRIVATE CADMUS_WEB_ROOT="${PROJECT_BINARY_DIR}/web/dist")
 
 # Tests and benchmarks reach into every layer, private headers included.

@@ -105,10 +105,17 @@ void Handle::write(double v) noexcept {
 
 struct Plant::Library {
   void* handle = nullptr;
+  std::shared_ptr<void> owner;  // an adopted plant's table and what it needs
   ~Library() {
     if (handle) dlclose(handle);
   }
 };
+
+Plant Plant::adopt(const cadmus_plant_abi* abi, void* instance, std::shared_ptr<void> owner) {
+  auto library = std::make_unique<Library>();
+  library->owner = std::move(owner);
+  return Plant(std::move(library), abi, instance);
+}
 
 Plant Plant::load(const std::filesystem::path& shared_object) {
   auto library = std::make_unique<Library>();

@@ -41,6 +41,7 @@ const std::vector<Entry>& entries() {
       {"monitor", [](auto& r, auto& n, auto& s) { read_monitor(r, n, s.monitor); }},
       {"solver", [](auto& r, auto& n, auto& s) { read_solver(r, n, s.solver); }},
       {"score", [](auto& r, auto& n, auto& s) { read_score(r, n, s.score); }},
+      {"fmu", [](auto& r, auto& n, auto& s) { read_fmu(r, n, s.fmu); }},
   };
   return all;
 }

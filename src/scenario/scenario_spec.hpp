@@ -173,6 +173,20 @@ struct SolverOverride {
   Location where;
 };
 
+// A scenario's `fmu:` section: how an FMU plant (`plant: model.fmu`) is run
+// (docs/fmi.md). Empty fields take the FMU's own or the default.
+struct FmuSpec {
+  std::string interface;  // "model_exchange", "co_simulation"; "": Model Exchange when offered
+  std::string solver = "rk4";
+  std::optional<double> step_s;
+  int substeps = 1;
+  double event_tolerance_s = 1e-10;
+  std::string instance;
+  bool logging = false;
+  bool given = false;  // the scenario has the section
+  Location where;
+};
+
 enum class ScoreKind { mean, rms, max_abs, max, min, fraction_above, fraction_below };
 
 // One figure of the end-of-run score, over the steps whose end time is in
@@ -209,6 +223,7 @@ struct ScenarioSpec {
   MonitorSpec monitor;
   SolverOverride solver;
   std::vector<ScoreSpec> score;
+  FmuSpec fmu;
 };
 
 }  // namespace cadmus::scenario

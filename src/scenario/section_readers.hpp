@@ -39,6 +39,7 @@ void read_record(SectionReader& r, const YAML::Node& n, RecordSpec& out);
 void read_controller(SectionReader& r, const YAML::Node& n, ScenarioSpec& s);
 void read_monitor(SectionReader& r, const YAML::Node& n, MonitorSpec& m);
 void read_solver(SectionReader& r, const YAML::Node& n, SolverOverride& o);
+void read_fmu(SectionReader& r, const YAML::Node& n, FmuSpec& f);
 void read_score(SectionReader& r, const YAML::Node& n, std::vector<ScoreSpec>& out);
 
 }  // namespace cadmus::scenario

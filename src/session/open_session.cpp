@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "assignment.hpp"
+#include "cadmus/fmi/fmu_plant.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 #include "scenario/parse_scenario.hpp"
@@ -35,10 +36,36 @@ void require_file(const fs::path& file, const std::string& what) {
   if (!fs::exists(file, ec)) throw Error(ErrorCode::file_not_found, file.string() + ": no such file");
 }
 
+// An FMU plant: the scenario's `fmu:` section as the loader's options
+// (docs/fmi.md); `solver:` is a plant file's and is refused here.
+plant::Plant load_fmu_plant(const scenario::ScenarioSpec& s, const fs::path& file) {
+  if (s.solver.step_s || s.solver.substeps) {
+    plantdef::Diagnostics d(s.file);
+    d.error(s.solver.where, "solver: applies to a plant file; an FMU plant takes fmu: {step, substeps}");
+    refuse(d);
+  }
+  const auto& f = s.fmu;
+  fmi::FmuOptions o;
+  o.interface = f.interface;
+  o.solver = f.solver;
+  o.step_s = f.step_s;
+  o.substeps = f.substeps;
+  o.event_tolerance_s = f.event_tolerance_s;
+  o.instance = f.instance;
+  o.logging = f.logging;
+  return fmi::load_fmu(file, o);
+}
+
 // The plant the scenario names, checked, the scenario's solver applied, built.
 plant::Plant load_plant(const scenario::ScenarioSpec& s) {
   const fs::path file = fs::path(s.folder) / s.plant_file;
   require_file(file, "plant file");
+  if (fmi::is_fmu_path(file)) return load_fmu_plant(s, file);
+  if (s.fmu.given) {
+    plantdef::Diagnostics d(s.file);
+    d.error(s.fmu.where, "fmu: applies to an FMU plant (plant: model.fmu); " + s.plant_file + " is a plant file");
+    refuse(d);
+  }
   plantdef::Diagnostics d(file.string());
   plantdef::PlantSpec plant_spec;
   if (!plantdef::check_plant(file, d, plant_spec)) refuse(d);

@@ -72,6 +72,11 @@ class Plant {
   // Loads a shared object built by `cadmus build`. Throws cadmus::Error
   // naming the file when it cannot be opened or is not a Cadmus plant.
   static Plant load(const std::filesystem::path& shared_object);
+  // A plant whose table and instance were made in this program (an imported
+  // FMU, src/fmi): `owner` keeps the table and whatever its functions use
+  // alive until after destroy(instance). create() of such a table is not
+  // called: the instance comes made.
+  static Plant adopt(const cadmus_plant_abi* abi, void* instance, std::shared_ptr<void> owner);
 
   Plant(Plant&&) noexcept;
   Plant& operator=(Plant&&) noexcept;

@@ -1,0 +1,75 @@
+// A Model Exchange FMU integrated by Cadmus's fixed-step solvers (Euler,
+// Heun, RK4 of include/cadmus/solve) inside the FMI event loop (FMI 2.0
+// section 3.1, FMI 3.0 section 3.1):
+//  - time events: a step ends at the FMU's next event time, the event is
+//    handled there and the step goes on to its end;
+//  - state events: the event indicators are compared before and after each
+//    step; on a change of domain (z > 0 against z <= 0) the crossing is located
+//    by bisection on the step length, re-taking the one step from its start,
+//    until the bracket is at most `event_tolerance_s` wide; the step is cut at
+//    the bracket's right end (the first point found past the crossing), the
+//    event handled there, and the rest of the step integrated after it;
+//  - step events: completedIntegratorStep asking for event mode.
+// Each event is the FMI event iteration (update discrete states until none
+// is needed), then continuous-time mode again with the states re-read
+// (reinitialisation), and the indicators re-read.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <variant>
+#include <vector>
+
+#include "cadmus/solve/euler.hpp"
+#include "cadmus/solve/heun.hpp"
+#include "cadmus/solve/rk4.hpp"
+#include "fmu_calls.hpp"
+
+namespace cadmus::fmi {
+
+enum class Method { euler, heun, rk4 };
+
+class MeIntegrator {
+ public:
+  using State = std::vector<double>;
+  MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method, double event_tolerance_s);
+
+  // Right after exitInitializationMode (the FMU is in event mode): the event
+  // iteration, continuous-time mode, states and indicators read.
+  void start(double t);
+  // Integrates from the present time to t_end, handling every event on the way.
+  void advance(double t_end);
+  // The states were written from outside (x() holds them): the FMU is told.
+  void states_edited();
+  // Values only event mode may take (discrete inputs, tunable parameters):
+  // `set` runs in event mode, then the event iteration follows.
+  void in_event_mode(const std::function<void()>& set);
+  // Continuous inputs were set: an indicator that changed domain with them
+  // is an event at the present time.
+  void inputs_set();
+
+  [[nodiscard]] State& x() noexcept { return x_; }
+  [[nodiscard]] double time() const noexcept { return t_; }
+  [[nodiscard]] std::int64_t events() const noexcept { return events_; }
+
+ private:
+  void step_from(const State& from, State& to, double t, double h);
+  void evaluate_indicators(double t, const State& x, State& z);
+  [[nodiscard]] bool crossed(const State& before, const State& after) const noexcept;
+  double locate(double t, double h, State& x_event);
+  void handle_event();
+  void event_iteration();
+  [[noreturn]] void terminated() const;
+
+  FmuCalls& fmu_;
+  std::variant<solve::Euler<State>, solve::Heun<State>, solve::Rk4<State>> stepper_;
+  double tolerance_;
+  double t_ = 0.0;
+  State x_, x0_, x1_, z_, z1_, zm_, xm_;
+  bool next_defined_ = false;
+  double next_time_ = 0.0;
+  std::int64_t events_ = 0;
+};
+
+}  // namespace cadmus::fmi

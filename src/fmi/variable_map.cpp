@@ -1,0 +1,69 @@
+// FMU variables -> plant variables (variable_map.hpp).
+#include "variable_map.hpp"
+
+namespace cadmus::fmi {
+namespace {
+
+plant::Kind kind_of(const ModelVariable& v, bool model_exchange) {
+  if (v.variability == Variability::constant) return plant::Kind::constant;
+  if (model_exchange && v.is_state) return plant::Kind::state;
+  switch (v.causality) {
+    case Causality::parameter: return plant::Kind::parameter;
+    case Causality::input: return plant::Kind::input;
+    case Causality::output: return plant::Kind::output;
+    default: return plant::Kind::variable;
+  }
+}
+
+// An input's or a parameter's range is enforced by Cadmus (plant.hpp: the
+// range of what may be set); what the FMU computes is left unbounded.
+bool settable(plant::Kind k) { return k == plant::Kind::input || k == plant::Kind::parameter; }
+
+void file(VariableMap& m, const ModelVariable& v, const Exposed& e) {
+  switch (e.kind) {
+    case plant::Kind::input:
+      if (v.type == ValueType::real && v.variability == Variability::continuous) {
+        m.continuous_inputs.add(v.value_reference, e.slot);
+      } else {
+        m.discrete_inputs.of(v.type).add(v.value_reference, e.slot);
+      }
+      break;
+    case plant::Kind::parameter:
+      (v.variability == Variability::tunable ? m.tunable : m.fixed).of(v.type).add(v.value_reference, e.slot);
+      break;
+    case plant::Kind::state: break;  // the state vector is their truth
+    default: m.read.of(v.type).add(v.value_reference, e.slot);
+  }
+}
+
+}  // namespace
+
+VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
+  VariableMap m;
+  std::vector<std::size_t> slot_of(md.variables.size(), 0);
+  for (std::size_t i = 0; i < md.variables.size(); ++i) {
+    const auto& v = md.variables[i];
+    if (v.causality == Causality::independent) continue;  // time: every record carries it
+    Exposed e{v.name, v.unit, kind_of(v, model_exchange), v.type, -1.0 / 0.0, 1.0 / 0.0, 0};
+    if (settable(e.kind)) {
+      e.min = v.min;
+      e.max = v.max;
+    }
+    if (v.type == ValueType::real) {
+      e.slot = m.reals++;
+      m.real_start.push_back(v.start.value_or(0.0));
+    } else {
+      e.slot = m.ints++;
+      m.int_start.push_back(static_cast<std::int32_t>(v.start.value_or(0.0)));
+    }
+    slot_of[i] = e.slot;
+    file(m, v, e);
+    m.variables.push_back(std::move(e));
+  }
+  if (model_exchange) {
+    for (const auto s : md.states) m.state_slots.push_back(slot_of[s]);
+  }
+  return m;
+}
+
+}  // namespace cadmus::fmi

@@ -1,0 +1,59 @@
+// How an FMU's variables become Cadmus plant variables: kind from causality
+// and variability (docs/fmi.md has the table), storage slots in the plant's
+// own buffers (doubles for reals, int32 for integers and booleans), and the
+// value-reference lists each phase of a step sets or gets in one call.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "cadmus/plant/plant.hpp"
+#include "model_description.hpp"
+
+namespace cadmus::fmi {
+
+struct Exposed {
+  std::string name, unit;
+  plant::Kind kind;
+  ValueType type;
+  double min, max;
+  std::size_t slot;  // into the reals (ValueType::real) or the ints
+};
+
+// Value references and the slots their values live in, side by side.
+struct RefList {
+  std::vector<std::uint32_t> vr;
+  std::vector<std::size_t> slot;
+  void add(std::uint32_t v, std::size_t s) {
+    vr.push_back(v);
+    slot.push_back(s);
+  }
+};
+
+// One RefList per storage type.
+struct Typed {
+  RefList real, integer, boolean;
+  RefList& of(ValueType t) { return t == ValueType::real ? real : t == ValueType::integer ? integer : boolean; }
+  [[nodiscard]] std::size_t size() const { return real.vr.size() + integer.vr.size() + boolean.vr.size(); }
+};
+
+struct VariableMap {
+  std::vector<Exposed> variables;
+  std::size_t reals = 0, ints = 0;
+  std::vector<double> real_start;       // the buffers' first values
+  std::vector<std::int32_t> int_start;
+  RefList continuous_inputs;  // reals set in continuous-time mode
+  Typed discrete_inputs;      // set in event mode (Model Exchange)
+  Typed tunable;              // parameters settable during the run
+  Typed fixed;                // parameters settable before initialisation only
+  Typed read;                 // got after every step
+  std::vector<std::size_t> state_slots;  // continuous state i lives in reals[state_slots[i]]
+};
+
+// Model Exchange exposes the continuous states as states; Co-Simulation, which
+// hides them, as variables.
+VariableMap map_variables(const ModelDescription& md, bool model_exchange);
+
+}  // namespace cadmus::fmi
