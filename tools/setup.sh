@@ -22,6 +22,7 @@ packages=(
   libmodbus-dev                           # the Modbus TCP and RTU links
   mbpoll python3-pymodbus python3-serial-asyncio  # Modbus masters the tests drive the plant with
   verilator yosys nextpnr-ice40 fpga-icestorm  # hw/: Verilator tests, iCE40 bitstream
+  libzip-dev libpugixml-dev               # FMI import: the .fmu archive, its modelDescription.xml
 )
 
 missing=()

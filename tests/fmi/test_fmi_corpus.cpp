@@ -1,0 +1,101 @@
+// The malformed-FMU corpus (tests/integration/fmi.cmake): each FMU has one
+// thing wrong, and loading it names the file and says what.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "cadmus/fmi/fmu_plant.hpp"
+#include "cadmus/error.hpp"
+#include "fmi/archive.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using cadmus::ErrorCode;
+
+const fs::path fmus = CADMUS_FMU_DIR;
+
+struct Refusal {
+  const char* file;
+  ErrorCode code;
+  const char* says;
+};
+
+// The temporary folders FMUs are unpacked into, for a check that none is left.
+int unpacked_folders() {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path())) {
+    n += e.path().filename().string().rfind("cadmus-fmu-", 0) == 0;
+  }
+  return n;
+}
+
+TEST(FmuCorpus, EachMalformedFmuIsRefusedNamingTheFileAndTheFault) {
+  const Refusal corpus[] = {
+      {"not_a_zip.fmu", ErrorCode::parse, "not an FMU: not a zip archive"},
+      {"bad_no_model_description.fmu", ErrorCode::parse, "the archive has no modelDescription.xml at its root"},
+      {"bad_version.fmu", ErrorCode::validation, "unknown fmiVersion '1.5': Cadmus reads FMI 2.0 and 3.0"},
+      {"bad_no_binary.fmu", ErrorCode::load,
+       "no binary for this platform: binaries/linux64/linear.so is not in the archive (it has binaries for win64)"},
+      {"bad_missing_symbol.fmu", ErrorCode::load, "linear.so has no function fmi2GetDerivatives (Model Exchange needs it)"},
+      {"bad_undeclared_vr_fmi2.fmu", ErrorCode::validation, "ModelStructure names variable index 15"},
+      {"bad_undeclared_vr_fmi3.fmu", ErrorCode::validation,
+       "ModelStructure Output names valueReference 15, which is not declared"},
+      {"bad_start_range.fmu", ErrorCode::validation, "'k': start 101 is outside its range [0.01, 100]"},
+      {"bad_traversal.fmu", ErrorCode::validation,
+       "archive entry '../cadmus_fmu_traversal_probe.txt' has a '..' component that leaves the extraction folder"},
+      {"bad_absolute.fmu", ErrorCode::validation, "archive entry '/tmp/cadmus_fmu_absolute_probe.txt' has an absolute path"},
+      {"bad_instantiate.fmu", ErrorCode::load,
+       "fmi3InstantiateModelExchange failed: this model refuses to be instantiated (a test of the error path)"},
+      {"bad_clock.fmu", ErrorCode::validation, "'tick' is a Clock: FMI 3 clocks are not supported"},
+      {"bad_array.fmu", ErrorCode::validation, "'taps' is an array: FMI 3 arrays are not supported"},
+  };
+  const int folders_before = unpacked_folders();
+  for (const auto& r : corpus) {
+    const fs::path file = fmus / r.file;
+    try {
+      (void)cadmus::fmi::load_fmu(file);
+      ADD_FAILURE() << r.file << " was loaded";
+    } catch (const cadmus::Error& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.code(), r.code) << r.file << ": " << what;
+      EXPECT_NE(what.find(file.string()), std::string::npos) << "the message names the file: " << what;
+      EXPECT_NE(what.find(r.says), std::string::npos) << r.file << ": " << what;
+    }
+  }
+  EXPECT_EQ(unpacked_folders(), folders_before) << "a refused FMU leaves no folder behind";
+}
+
+TEST(FmuCorpus, AnArchiveThatLeavesItsFolderExtractsNothingAnywhere) {
+  const fs::path outside = fs::temp_directory_path() / "cadmus_fmu_traversal_probe.txt";
+  const fs::path absolute = "/tmp/cadmus_fmu_absolute_probe.txt";
+  fs::remove(outside);
+  fs::remove(absolute);
+  EXPECT_THROW((void)cadmus::fmi::load_fmu(fmus / "bad_traversal.fmu"), cadmus::Error);
+  EXPECT_THROW((void)cadmus::fmi::load_fmu(fmus / "bad_absolute.fmu"), cadmus::Error);
+  EXPECT_FALSE(fs::exists(outside));
+  EXPECT_FALSE(fs::exists(absolute));
+}
+
+TEST(FmuCorpus, EntryNamesAreJudgedBeforeExtraction) {
+  using cadmus::fmi::unsafe_entry_reason;
+  EXPECT_EQ(unsafe_entry_reason("binaries/linux64/m.so"), "");
+  EXPECT_EQ(unsafe_entry_reason("resources/..data"), "") << "'..data' is a name, not a parent";
+  EXPECT_NE(unsafe_entry_reason("resources/../../etc/passwd"), "");
+  EXPECT_NE(unsafe_entry_reason(".."), "");
+  EXPECT_NE(unsafe_entry_reason("/etc/passwd"), "");
+  EXPECT_NE(unsafe_entry_reason("C:/x"), "");
+  EXPECT_NE(unsafe_entry_reason("a\\..\\b"), "");
+}
+
+TEST(FmuCorpus, TheUnpackedFilesGoWithThePlant) {
+  const int before = unpacked_folders();
+  {
+    const auto p = cadmus::fmi::load_fmu(fmus / "linear_fmi2.fmu");
+    EXPECT_EQ(unpacked_folders(), before + 1);
+  }
+  EXPECT_EQ(unpacked_folders(), before);
+}
+
+}  // namespace
