@@ -6,6 +6,7 @@
 namespace cadmus::scenario {
 
 RunFileKind run_file_kind(const std::filesystem::path& file) {
+  if (file.extension() == ".fmu") return RunFileKind::plant;  // an FMU, run as a plant (docs/fmi.md)
   try {
     const auto root = YAML::LoadFile(file.string());
     return root.IsMap() && root["plant"] ? RunFileKind::scenario : RunFileKind::plant;
