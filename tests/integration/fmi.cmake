@@ -87,3 +87,7 @@ cadmus_test(test_fmi_corpus integration ${CMAKE_CURRENT_SOURCE_DIR}/fmi/test_fmi
 target_include_directories(test_fmi_corpus PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(test_fmi_corpus PRIVATE CADMUS_FMU_DIR="${fmu_out}")
 add_dependencies(test_fmi_corpus test_fmus)
+cadmus_test(test_fmi_closed_loop integration ${CMAKE_CURRENT_SOURCE_DIR}/fmi/test_fmi_closed_loop.cpp)
+target_compile_definitions(test_fmi_closed_loop PRIVATE CADMUS_FMU_DIR="${fmu_out}"
+  CADMUS_CONTROLLER="$<TARGET_FILE:cadmus_reference_controller>")
+add_dependencies(test_fmi_closed_loop test_fmus cadmus_reference_controller)
