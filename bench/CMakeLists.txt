@@ -74,3 +74,20 @@ add_custom_target(bench_recorder
   DEPENDS cadmus_bench_recorder
   USES_TERMINAL
   COMMENT "Benchmarking the recorder: 32 channels at 10 kHz for 10 minutes, then the log and CSV peer")
+
+# An imported Model Exchange FMU against the same plant generated natively, and a
+# Co-Simulation FMU's step against its bare doStep loop (bench/run_fmi.sh; BENCHMARKS.md "FMI").
+add_executable(cadmus_bench_fmi bench_fmi.cpp)
+target_include_directories(cadmus_bench_fmi PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cadmus_bench_fmi PRIVATE benchmark::benchmark cadmus_all cadmus_warnings ${CMAKE_DL_LIBS})
+target_compile_definitions(cadmus_bench_fmi PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+if(TARGET test_fmus)
+  add_dependencies(cadmus_bench_fmi test_fmus)
+endif()
+add_custom_target(bench_fmi
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fmi.sh $<TARGET_FILE:cadmus_bench_fmi>
+          ${CMAKE_CURRENT_BINARY_DIR}/fmi.json
+  DEPENDS cadmus_bench_fmi
+  USES_TERMINAL
+  COMMENT "Benchmarking an imported FMU's step against the native plant")
