@@ -121,7 +121,18 @@ sources_of(fmi_sources fmi/*.cpp)
 cadmus_layer(fmi SOURCES ${fmi_sources}
   PUBLIC_HEADERS fmi
   PRIVATE_DIRS fmi
-  DEPENDS plant LIBS fmt::fmt PkgConfig::LIBZIP pugixml::pugixml ${CMAKE_DL_LIBS})
+  DEPENDS plant plantdef LIBS fmt::fmt PkgConfig::LIBZIP pugixml::pugixml ${CMAKE_DL_LIBS})
+# An exported FMU's binary: plain C over the plant interface, one per FMI version.
+foreach(v 2 3)
+  add_library(cadmus_fmu_wrapper_fmi${v} MODULE fmu_wrapper/fmu_wrapper.c)
+  target_compile_definitions(cadmus_fmu_wrapper_fmi${v} PRIVATE FMI_VERSION=${v})
+  target_include_directories(cadmus_fmu_wrapper_fmi${v} PRIVATE ${PROJECT_SOURCE_DIR}/include ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(cadmus_fmu_wrapper_fmi${v} PRIVATE -Wall -Wextra -Werror)
+  set_target_properties(cadmus_fmu_wrapper_fmi${v} PROPERTIES PREFIX "" C_STANDARD 99 C_VISIBILITY_PRESET hidden)
+  target_link_libraries(cadmus_fmu_wrapper_fmi${v} PRIVATE m ${CMAKE_DL_LIBS})
+  add_dependencies(cadmus_fmi cadmus_fmu_wrapper_fmi${v})
+endforeach()
+target_compile_definitions(cadmus_fmi PRIVATE CADMUS_FMU_WRAPPER_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # session: one run as a library (docs/api.md); what the command line uses.
 sources_of(session_sources session/*.cpp)

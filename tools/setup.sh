@@ -21,6 +21,7 @@ packages=(
   chromium                                # browser tests of the monitor UI (headless)
   libmodbus-dev                           # the Modbus TCP and RTU links
   mbpoll python3-pymodbus python3-serial-asyncio  # Modbus masters the tests drive the plant with
+  unzip                                   # the exported-FMU test unpacks with an independent tool
   verilator yosys nextpnr-ice40 fpga-icestorm  # hw/: Verilator tests, iCE40 bitstream
   libzip-dev libpugixml-dev               # FMI import: the .fmu archive, its modelDescription.xml
 )

@@ -2,6 +2,7 @@ add_executable(cadmus main.cpp demo_spindle.cpp generate_cutting_forces.cpp
   plant_commands.cpp
   scenario_command.cpp
   export_command.cpp
+  export_fmu_command.cpp
   grade_command.cpp
   run_summary.cpp
   progress_line.cpp)

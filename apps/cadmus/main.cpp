@@ -7,6 +7,7 @@
 #include "cadmus/error.hpp"
 #include "demo_spindle.hpp"
 #include "export_command.hpp"
+#include "export_fmu_command.hpp"
 #include "generate_cutting_forces.hpp"
 #include "grade_command.hpp"
 #include "plant_commands.hpp"
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
 
   cadmus::app::ExportOptions export_options;
   auto* export_cmd = cadmus::app::add_export_subcommand(app, export_options);
+  cadmus::app::ExportFmuOptions export_fmu_options;
+  auto* export_fmu_cmd = cadmus::app::add_export_fmu_subcommand(app, export_fmu_options);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
     }
     if (grade_cmd->parsed()) return cadmus::app::grade_command(grade);
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
+    if (export_fmu_cmd->parsed()) return cadmus::app::export_fmu_command(export_fmu_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
       // A file that is missing or not YAML is read as the scenario it was meant to be

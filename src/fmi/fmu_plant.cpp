@@ -7,6 +7,7 @@
 #include <dlfcn.h>
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include <fmt/core.h>
@@ -173,6 +174,11 @@ plant::Plant load_fmu(const fs::path& fmu, const FmuOptions& options) {
   if (!fs::exists(fmu, ec)) throw Error(ErrorCode::file_not_found, fmu.string() + ": no such file");
   m->files = extract_fmu(fmu);
   m->md = read_model_description(m->files.root() / "modelDescription.xml", m->fmu_name);
+  for (const auto& v : m->md.variables) {
+    if (v.left_out.empty()) continue;
+    std::fputs(fmt::format("{}: {} variable '{}' is left out of the plant's variables (Cadmus variables are numbers)\n",
+                           m->fmu_name, v.left_out, v.name).c_str(), stderr);
+  }
   m->kind = choose_interface(*m);
   m->map = map_variables(m->md, m->kind == InterfaceKind::model_exchange);
   fill_plant_table(*m);

@@ -128,6 +128,16 @@ void read_interfaces(const pugi::xml_node& root, ModelDescription& md) {
   }
 }
 
+// A String (or FMI 3 Binary) variable: refused as an input, which a run would
+// have to feed; otherwise kept out of the plant's variables, and said so.
+void leave_out(const Reader& r, const pugi::xml_node& n, const char* type, ModelVariable& v) {
+  if (v.causality == Causality::input) {
+    r.fail(n, fmt::format("'{}' is a {} input: Cadmus inputs are numbers, and {} variables are not supported",
+                          v.name, type, type));
+  }
+  v.left_out = type;
+}
+
 // ---- FMI 2.0 ---------------------------------------------------------------
 
 std::optional<ValueType> fmi2_type(const Reader& r, const pugi::xml_node& sv, pugi::xml_node& typed) {
@@ -135,9 +145,7 @@ std::optional<ValueType> fmi2_type(const Reader& r, const pugi::xml_node& sv, pu
                                       {"Boolean", ValueType::boolean}, {"Enumeration", ValueType::integer}}) {
     if ((typed = sv.child(element))) return type;
   }
-  if (sv.child("String")) {
-    r.fail(sv, fmt::format("'{}' is a String variable: string variables are not supported", sv.attribute("name").value()));
-  }
+  if ((typed = sv.child("String"))) return std::nullopt;
   r.fail(sv, fmt::format("'{}' has no type element (Real, Integer, Boolean)", sv.attribute("name").value()));
 }
 
@@ -157,10 +165,15 @@ void read_fmi2(const Reader& r, const pugi::xml_node& root, ModelDescription& md
     v.description = sv.attribute("description").value();
     v.value_reference = r.reference(sv, "valueReference");
     pugi::xml_node typed;
-    v.type = *fmi2_type(r, sv, typed);
+    const auto type = fmi2_type(r, sv, typed);
     v.causality = causality_of(r, sv, 2);
-    v.variability = variability_of(r, sv, v.type);
-    typed_attributes(r, typed, types, v);
+    if (type) {
+      v.type = *type;
+      v.variability = variability_of(r, sv, v.type);
+      typed_attributes(r, typed, types, v);
+    } else {
+      leave_out(r, sv, "String", v);
+    }
     derivative_of.push_back(typed.attribute("derivative").as_int(0));
     nodes.push_back(sv);
     md.variables.push_back(std::move(v));
@@ -190,7 +203,7 @@ void read_fmi2(const Reader& r, const pugi::xml_node& root, ModelDescription& md
 
 const char* unsupported_fmi3_type(const std::string& element) {
   static const char* const names[] = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32",
-                                      "Int64", "UInt64", "String", "Binary", "Enumeration"};
+                                      "Int64", "UInt64", "Enumeration"};
   for (const char* n : names) {
     if (element == n) return n;
   }
@@ -222,16 +235,20 @@ void read_fmi3(const Reader& r, const pugi::xml_node& root, ModelDescription& md
     refuse_fmi3_features(r, n);
     const std::string element = n.name();
     ModelVariable v;
-    if (element == "Float64") v.type = ValueType::real;
-    else if (element == "Int32") v.type = ValueType::integer;
-    else if (element == "Boolean") v.type = ValueType::boolean;
-    else r.fail(n, fmt::format("unknown variable element <{}>", element));
     v.name = n.attribute("name").value();
     v.description = n.attribute("description").value();
     v.value_reference = r.reference(n, "valueReference");
     v.causality = causality_of(r, n, 3);
-    v.variability = variability_of(r, n, v.type);
-    typed_attributes(r, n, types, v);
+    if (element == "String" || element == "Binary") {
+      leave_out(r, n, element == "String" ? "String" : "Binary", v);
+    } else {
+      if (element == "Float64") v.type = ValueType::real;
+      else if (element == "Int32") v.type = ValueType::integer;
+      else if (element == "Boolean") v.type = ValueType::boolean;
+      else r.fail(n, fmt::format("unknown variable element <{}>", element));
+      v.variability = variability_of(r, n, v.type);
+      typed_attributes(r, n, types, v);
+    }
     if (!by_reference.emplace(v.value_reference, md.variables.size()).second) {
       r.fail(n, fmt::format("'{}' has valueReference {}, which '{}' has already", v.name, v.value_reference,
                             md.variables[by_reference[v.value_reference]].name));

@@ -30,6 +30,10 @@ struct ModelVariable {
   double min = -1.0 / 0.0;
   double max = 1.0 / 0.0;
   bool is_state = false;  // a continuous state (the derivative of another names it)
+  // A String or Binary variable that is not an input: kept for the value
+  // references and indices, not exposed (Cadmus variables are numbers); the
+  // loader says so in the log. "" for every other.
+  std::string left_out;
 };
 
 struct Interface {

@@ -44,6 +44,7 @@ VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
   for (std::size_t i = 0; i < md.variables.size(); ++i) {
     const auto& v = md.variables[i];
     if (v.causality == Causality::independent) continue;  // time: every record carries it
+    if (!v.left_out.empty()) continue;                    // a String or Binary, said at load
     Exposed e{v.name, v.unit, kind_of(v, model_exchange), v.type, -1.0 / 0.0, 1.0 / 0.0, 0};
     if (settable(e.kind)) {
       e.min = v.min;

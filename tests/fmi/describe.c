@@ -2,6 +2,7 @@
  * section 2.4) from its model table: describe VERSION OUT.xml [DEFECT].
  * DEFECT makes one of the malformed-FMU corpus: version (fmiVersion 1.5),
  * undeclared-vr (ModelStructure names a variable that does not exist),
+ * string and string-input (a String parameter, a String input),
  * start-range (a start value outside its min/max), clock (an FMI 3 clock),
  * array (an FMI 3 array). */
 #include <stdio.h>
@@ -62,6 +63,12 @@ static void fmi2(const char* defect) {
     if (v->derivative_of >= 0) printf(" derivative=\"%d\"", v->derivative_of + 1);
     printf("/>\n    </ScalarVariable>\n");
   }
+  if (strncmp(defect, "string", 6) == 0) {
+    printf("    <ScalarVariable name=\"label\" valueReference=\"%d\" causality=\"%s\" variability=\"%s\">\n"
+           "      <String start=\"hello\"/>\n    </ScalarVariable>\n",
+           N_VARS, strcmp(defect, "string-input") == 0 ? "input" : "parameter",
+           strcmp(defect, "string-input") == 0 ? "discrete" : "fixed");
+  }
   printf("  </ModelVariables>\n  <ModelStructure>\n    <Outputs>\n");
   for (int i = 0; i < N_VARS; ++i) {
     if (VARS[i].causality == C_OUTPUT) printf("      <Unknown index=\"%d\"/>\n", i + 1);
@@ -95,6 +102,12 @@ static void fmi3(const char* defect) {
     range(v, defect_here);
     if (v->derivative_of >= 0) printf(" derivative=\"%d\"", v->derivative_of);
     printf("/>\n");
+  }
+  if (strncmp(defect, "string", 6) == 0) {
+    printf("    <String name=\"label\" valueReference=\"%d\" causality=\"%s\" variability=\"%s\">"
+           "<Start value=\"hello\"/></String>\n",
+           N_VARS, strcmp(defect, "string-input") == 0 ? "input" : "parameter",
+           strcmp(defect, "string-input") == 0 ? "discrete" : "fixed");
   }
   if (strcmp(defect, "clock") == 0) printf("    <Clock name=\"tick\" valueReference=\"%d\" causality=\"input\"/>\n", N_VARS);
   if (strcmp(defect, "array") == 0) {

@@ -48,6 +48,8 @@ TEST(FmuCorpus, EachMalformedFmuIsRefusedNamingTheFileAndTheFault) {
       {"bad_absolute.fmu", ErrorCode::validation, "archive entry '/tmp/cadmus_fmu_absolute_probe.txt' has an absolute path"},
       {"bad_instantiate.fmu", ErrorCode::load,
        "fmi3InstantiateModelExchange failed: this model refuses to be instantiated (a test of the error path)"},
+      {"bad_string_input_fmi2.fmu", ErrorCode::validation, "'label' is a String input"},
+      {"bad_string_input_fmi3.fmu", ErrorCode::validation, "'label' is a String input"},
       {"bad_clock.fmu", ErrorCode::validation, "'tick' is a Clock: FMI 3 clocks are not supported"},
       {"bad_array.fmu", ErrorCode::validation, "'taps' is an array: FMI 3 arrays are not supported"},
   };
@@ -87,6 +89,20 @@ TEST(FmuCorpus, EntryNamesAreJudgedBeforeExtraction) {
   EXPECT_NE(unsafe_entry_reason("/etc/passwd"), "");
   EXPECT_NE(unsafe_entry_reason("C:/x"), "");
   EXPECT_NE(unsafe_entry_reason("a\\..\\b"), "");
+}
+
+TEST(FmuCorpus, AStringParameterIsLeftOutAndSaidSo) {
+  for (const char* name : {"string_parameter_fmi2.fmu", "string_parameter_fmi3.fmu"}) {
+    testing::internal::CaptureStderr();
+    auto p = cadmus::fmi::load_fmu(fmus / name);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find(std::string(name) + ": String variable 'label' is left out of the plant's variables"),
+              std::string::npos)
+        << err;
+    EXPECT_THROW((void)p.index_of("label"), cadmus::Error);
+    p.step_checked();  // the rest runs
+    EXPECT_GT(p.time_s(), 0.0);
+  }
 }
 
 TEST(FmuCorpus, TheUnpackedFilesGoWithThePlant) {

@@ -74,6 +74,10 @@ fmu_archive(bad_traversal linear 2 ENTRIES ../cadmus_fmu_traversal_probe.txt=${f
 fmu_archive(bad_absolute linear 2 ENTRIES /tmp/cadmus_fmu_absolute_probe.txt=${fmi_dir}/pack_fmu.py)
 fmu_binary(linear_fail_instantiate linear 3 FAIL_INSTANTIATE)
 fmu_archive(bad_instantiate linear 3 BINARY linear_fail_instantiate)
+fmu_archive(bad_string_input_fmi2 linear 2 DEFECT string-input)
+fmu_archive(bad_string_input_fmi3 linear 3 DEFECT string-input)
+fmu_archive(string_parameter_fmi2 linear 2 DEFECT string)
+fmu_archive(string_parameter_fmi3 linear 3 DEFECT string)
 fmu_archive(bad_clock linear 3 DEFECT clock)
 fmu_archive(bad_array linear 3 DEFECT array)
 
@@ -91,3 +95,15 @@ cadmus_test(test_fmi_closed_loop integration ${CMAKE_CURRENT_SOURCE_DIR}/fmi/tes
 target_compile_definitions(test_fmi_closed_loop PRIVATE CADMUS_FMU_DIR="${fmu_out}"
   CADMUS_CONTROLLER="$<TARGET_FILE:cadmus_reference_controller>")
 add_dependencies(test_fmi_closed_loop test_fmus cadmus_reference_controller)
+
+# Export: plants written as FMUs, imported back and run in an independent host.
+cadmus_test(test_fmi_export integration ${CMAKE_CURRENT_SOURCE_DIR}/fmi/test_fmi_export.cpp)
+add_dependencies(test_fmi_export cadmus_fmu_wrapper_fmi2 cadmus_fmu_wrapper_fmi3)
+add_executable(fmi_host ${fmi_dir}/host/fmi_host.c)
+target_compile_options(fmi_host PRIVATE -Wall -Wextra)
+set_target_properties(fmi_host PROPERTIES C_STANDARD 99)
+target_link_libraries(fmi_host PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME fmi_export_in_host
+  COMMAND ${fmi_dir}/export_in_host.sh $<TARGET_FILE:cadmus> $<TARGET_FILE:fmi_host> ${PROJECT_SOURCE_DIR}
+          ${PROJECT_BINARY_DIR}/tests/export_in_host)
+set_tests_properties(fmi_export_in_host PROPERTIES LABELS integration)

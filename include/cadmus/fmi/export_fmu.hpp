@@ -1,0 +1,16 @@
+// A plant file exported as an FMU (FMI 2.0 or 3.0) that offers both Model
+// Exchange and Co-Simulation, for any FMI host (docs/fmi.md "Export").
+#pragma once
+
+#include <filesystem>
+
+namespace cadmus::fmi {
+
+// Builds the plant (or finds it in the cache) and writes `out`: the model
+// description with the plant's names, units, start values, ranges and
+// descriptions, the FMU binary for this platform, and the compiled plant in
+// resources/. Throws cadmus::Error: the plant file's problems, a version other
+// than 2 or 3, a write failure (io).
+void export_fmu(const std::filesystem::path& plant_file, const std::filesystem::path& out, int fmi_version);
+
+}  // namespace cadmus::fmi

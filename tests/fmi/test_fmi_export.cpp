@@ -1,0 +1,96 @@
+// Exported plants imported back: the three thesis plants (spindle, CNC
+// machine, antenna) written as FMUs by export_fmu, FMI 2.0 and 3.0, run by
+// Cadmus's importer through Model Exchange and Co-Simulation, against the same
+// plant run natively. The FMU runs the very compiled plant, so the results
+// agree to rounding (the solver's bound is not even needed).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cadmus/fmi/export_fmu.hpp"
+#include "cadmus/fmi/fmu_plant.hpp"
+#include "cadmus/plantdef/plant_file.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using cadmus::plant::Kind;
+using cadmus::plant::Plant;
+
+struct Case {
+  const char* file;
+  std::vector<std::pair<std::string, double>> inputs;
+  int steps;
+};
+
+class Export : public ::testing::TestWithParam<int> {
+ protected:
+  void SetUp() override { setenv("CADMUS_CACHE_DIR", (fs::path(CADMUS_BINARY_DIR) / "tests/plant-cache").c_str(), 1); }
+};
+INSTANTIATE_TEST_SUITE_P(Fmi, Export, ::testing::Values(2, 3), [](const auto& info) {
+  return "fmi" + std::to_string(info.param);
+});
+
+TEST_P(Export, ThesisPlantsExportedAndImportedBackMatchTheNativeRun) {
+  const Case cases[] = {
+      {"scenarios/spindle/spindle_ode.yaml", {{"torque_command", 10.0}, {"load_torque", 1.0}}, 1000},
+      {"scenarios/cnc/cnc_3axis_backlash.yaml", {{"torque_x", 2.0}, {"torque_y", -3.0}, {"torque_z", 4.0}}, 500},
+      {"scenarios/antenna/antenna.yaml", {}, 500},
+  };
+  const fs::path dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "exported";
+  fs::create_directories(dir);
+  for (const auto& c : cases) {
+    const fs::path file = fs::path(CADMUS_SOURCE_DIR) / c.file;
+    const fs::path out = dir / (file.stem().string() + "_fmi" + std::to_string(GetParam()) + ".fmu");
+    cadmus::fmi::export_fmu(file, out, GetParam());
+    auto native = Plant::load(cadmus::plant::build_file(file).shared_object);
+    for (const char* interface : {"model_exchange", "co_simulation"}) {
+      cadmus::fmi::FmuOptions o;
+      o.interface = interface;
+      auto fmu = cadmus::fmi::load_fmu(out, o);
+      native.reset();
+      EXPECT_EQ(fmu.sample_time_s(), native.sample_time_s()) << c.file;
+      for (const auto& [name, value] : c.inputs) {
+        native.handle(name).set(value);
+        fmu.handle(name).set(value);
+      }
+      for (int k = 0; k < c.steps; ++k) {
+        native.step_checked();
+        fmu.step_checked();
+      }
+      int compared = 0;
+      for (std::size_t i = 0; i < native.variables().size(); ++i) {
+        const auto& v = native.variables()[i];
+        for (std::size_t e = 0; e < v.length; ++e) {
+          const std::string name = v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]";
+          const double want = native.handle(i, e).get();
+          const double got = fmu.handle(name).get();
+          EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::abs(want))) << c.file << " " << interface << " " << name;
+          ++compared;
+        }
+      }
+      EXPECT_GT(compared, 3) << c.file;
+    }
+  }
+}
+
+TEST_P(Export, TheModelDescriptionCarriesUnitsCausalityAndRanges) {
+  const fs::path file = fs::path(CADMUS_SOURCE_DIR) / "scenarios/spindle/spindle_ode.yaml";
+  const fs::path out = fs::path(CADMUS_BINARY_DIR) / "tests" / ("spindle_desc_fmi" + std::to_string(GetParam()) + ".fmu");
+  cadmus::fmi::export_fmu(file, out, GetParam());
+  const auto p = cadmus::fmi::load_fmu(out);
+  const auto& torque = p.variables()[p.index_of("torque_command")];
+  EXPECT_EQ(torque.kind, Kind::input);
+  EXPECT_EQ(torque.unit, "N m");
+  EXPECT_EQ(torque.min, -35.0);
+  EXPECT_EQ(torque.max, 35.0);
+  EXPECT_EQ(p.variables()[p.index_of("speed_rpm")].kind, Kind::output);
+  EXPECT_EQ(p.variables()[p.index_of("J")].kind, Kind::constant);
+  EXPECT_EQ(p.sample_time_s(), 0.001) << "the DefaultExperiment stepSize is the plant's period";
+}
+
+}  // namespace
