@@ -2,6 +2,8 @@
 // thing wrong, and loading it names the file and says what.
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <filesystem>
 #include <string>
 
@@ -21,6 +23,14 @@ struct Refusal {
   ErrorCode code;
   const char* says;
 };
+
+// FMUs are unpacked below $TMPDIR: a folder of this test's own, so that the
+// count of unpacked folders is not disturbed by other tests running beside it.
+void private_temp(const char* test) {
+  const fs::path dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "fmi-tmp" / test;
+  fs::create_directories(dir);
+  setenv("TMPDIR", dir.c_str(), 1);
+}
 
 // The temporary folders FMUs are unpacked into, for a check that none is left.
 int unpacked_folders() {
@@ -53,6 +63,7 @@ TEST(FmuCorpus, EachMalformedFmuIsRefusedNamingTheFileAndTheFault) {
       {"bad_clock.fmu", ErrorCode::validation, "'tick' is a Clock: FMI 3 clocks are not supported"},
       {"bad_array.fmu", ErrorCode::validation, "'taps' is an array: FMI 3 arrays are not supported"},
   };
+  private_temp("corpus");
   const int folders_before = unpacked_folders();
   for (const auto& r : corpus) {
     const fs::path file = fmus / r.file;
@@ -106,6 +117,7 @@ TEST(FmuCorpus, AStringParameterIsLeftOutAndSaidSo) {
 }
 
 TEST(FmuCorpus, TheUnpackedFilesGoWithThePlant) {
+  private_temp("lifetime");
   const int before = unpacked_folders();
   {
     const auto p = cadmus::fmi::load_fmu(fmus / "linear_fmi2.fmu");

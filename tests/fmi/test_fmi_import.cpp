@@ -294,12 +294,34 @@ TEST_P(Versions, AScenarioRunsAnFmuPlant) {
   EXPECT_EQ(s.steps(), 200);
 }
 
+TEST_P(Versions, AnFmuPlantRunsUnderTheRealtimeAndScaledClocksWithItsStepInTheComputeHistogram) {
+  for (const char* clock : {"realtime", "{mode: scaled, factor: 20}"}) {
+    for (const char* interface : {"model_exchange", "co_simulation"}) {
+      const std::string yaml = "plant: bouncing_ball_fmi" + std::to_string(GetParam()) + ".fmu\nfmu: {interface: " +
+                               interface + ", step: 0.01}\nclock: " + clock + "\nduration: 0.2\n";
+      auto s = cadmus::Session::open_text(yaml, fmus);
+      EXPECT_EQ(s.run(), cadmus::run::RunStatus::finished) << clock << " " << interface;
+      s.finish();
+      EXPECT_EQ(s.steps(), 20) << clock << " " << interface;
+      EXPECT_EQ(s.report().compute.count(), 20u) << "every FMU step is timed";
+      EXPECT_NEAR(s.get("h"), 1.0 - 0.5 * 9.81 * 0.04, 1e-9) << clock << " " << interface;
+    }
+  }
+}
+
 TEST(FmuScenario, SolverSectionIsRefusedForAnFmuAndFmuSectionForAPlantFile) {
   try {
     (void)cadmus::Session::open_text("plant: linear_fmi2.fmu\nsolver: {step: 0.01}\nduration: 1\n", fmus);
     ADD_FAILURE() << "solver: was taken for an FMU";
   } catch (const cadmus::Error& e) {
     EXPECT_NE(std::string(e.what()).find("fmu: {step, substeps}"), std::string::npos) << e.what();
+  }
+  try {
+    (void)cadmus::Session::open_text("plant: spindle_ode.yaml\nfmu: {step: 0.01}\nduration: 1\n",
+                                     fs::path(CADMUS_SOURCE_DIR) / "scenarios" / "spindle");
+    ADD_FAILURE() << "fmu: was taken for a plant file";
+  } catch (const cadmus::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("fmu: applies to an FMU plant"), std::string::npos) << e.what();
   }
 }
 
