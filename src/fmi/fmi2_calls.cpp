@@ -112,6 +112,10 @@ class Fmi2Calls final : public FmuCalls {
     if (!vr.empty()) check(set_boolean_(c_, vr.data(), vr.size(), in), "fmi2SetBoolean");
   }
 
+  // FMI 2 has no 64-bit integers: the model description reader never files one.
+  void get_int64s(std::span<const std::uint32_t>, double*) override {}
+  void set_int64s(std::span<const std::uint32_t>, const double*) override {}
+
   void enter_event_mode() override { check(enter_event_(c_), "fmi2EnterEventMode"); }
   EventUpdate update_discrete_states() override {
     fmi2EventInfo info{};

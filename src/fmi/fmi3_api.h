@@ -19,6 +19,7 @@ typedef void* fmi3InstanceEnvironment;
 typedef uint32_t fmi3ValueReference;
 typedef double fmi3Float64;
 typedef int32_t fmi3Int32;
+typedef int64_t fmi3Int64;
 typedef bool fmi3Boolean;
 typedef const char* fmi3String;
 
@@ -59,6 +60,10 @@ typedef fmi3Status fmi3GetFloat64TYPE(fmi3Instance instance, const fmi3ValueRefe
                                       size_t nvr, fmi3Float64 values[], size_t n_values);
 typedef fmi3Status fmi3GetInt32TYPE(fmi3Instance instance, const fmi3ValueReference vr[],
                                     size_t nvr, fmi3Int32 values[], size_t n_values);
+typedef fmi3Status fmi3GetInt64TYPE(fmi3Instance instance, const fmi3ValueReference vr[],
+                                    size_t nvr, fmi3Int64 values[], size_t n_values);
+typedef fmi3Status fmi3SetInt64TYPE(fmi3Instance instance, const fmi3ValueReference vr[],
+                                    size_t nvr, const fmi3Int64 values[], size_t n_values);
 typedef fmi3Status fmi3GetBooleanTYPE(fmi3Instance instance, const fmi3ValueReference vr[],
                                       size_t nvr, fmi3Boolean values[], size_t n_values);
 typedef fmi3Status fmi3SetFloat64TYPE(fmi3Instance instance, const fmi3ValueReference vr[],

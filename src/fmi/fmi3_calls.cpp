@@ -1,6 +1,9 @@
 // FmuCalls over the FMI 3.0 C API (FMI 3.0 chapters 2 to 4). Booleans are C
 // bools in FMI 3 and int32 in Cadmus's storage: converted through a buffer.
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <vector>
 
 #include "call_support.hpp"
 #include "fmi3_api.h"
@@ -28,6 +31,12 @@ class Fmi3Calls final : public FmuCalls {
     set_float64_ = resolve<fmi3SetFloat64TYPE>(lib, "fmi3SetFloat64", setup, common);
     set_int32_ = resolve<fmi3SetInt32TYPE>(lib, "fmi3SetInt32", setup, common);
     set_boolean_ = resolve<fmi3SetBooleanTYPE>(lib, "fmi3SetBoolean", setup, common);
+    const bool wide = std::any_of(md.variables.begin(), md.variables.end(),
+                                  [](const auto& v) { return v.type == ValueType::int64 && v.left_out.empty(); });
+    if (wide) {
+      get_int64_ = resolve<fmi3GetInt64TYPE>(lib, "fmi3GetInt64", setup, "an Int64 or Enumeration variable");
+      set_int64_ = resolve<fmi3SetInt64TYPE>(lib, "fmi3SetInt64", setup, "an Int64 or Enumeration variable");
+    }
     if (setup.kind == InterfaceKind::model_exchange) {
       const char* me = "Model Exchange";
       instantiate_me_ = resolve<fmi3InstantiateModelExchangeTYPE>(lib, "fmi3InstantiateModelExchange", setup, me);
@@ -102,6 +111,19 @@ class Fmi3Calls final : public FmuCalls {
     check(set_boolean_(instance_, vr.data(), vr.size(), booleans_.get(), vr.size()), "fmi3SetBoolean");
   }
 
+  void get_int64s(std::span<const std::uint32_t> vr, double* out) override {
+    if (vr.empty()) return;
+    wide_.resize(vr.size());
+    check(get_int64_(instance_, vr.data(), vr.size(), wide_.data(), vr.size()), "fmi3GetInt64");
+    for (std::size_t i = 0; i < vr.size(); ++i) out[i] = static_cast<double>(wide_[i]);
+  }
+  void set_int64s(std::span<const std::uint32_t> vr, const double* in) override {
+    if (vr.empty()) return;
+    wide_.resize(vr.size());
+    for (std::size_t i = 0; i < vr.size(); ++i) wide_[i] = static_cast<fmi3Int64>(std::llround(in[i]));
+    check(set_int64_(instance_, vr.data(), vr.size(), wide_.data(), vr.size()), "fmi3SetInt64");
+  }
+
   void enter_event_mode() override { check(enter_event_(instance_), "fmi3EnterEventMode"); }
   EventUpdate update_discrete_states() override {
     fmi3Boolean more = false, stop = false, nominals = false, values = false, defined = false;
@@ -165,6 +187,9 @@ class Fmi3Calls final : public FmuCalls {
   fmi3SetFloat64TYPE* set_float64_ = nullptr;
   fmi3SetInt32TYPE* set_int32_ = nullptr;
   fmi3SetBooleanTYPE* set_boolean_ = nullptr;
+  fmi3GetInt64TYPE* get_int64_ = nullptr;
+  fmi3SetInt64TYPE* set_int64_ = nullptr;
+  std::vector<fmi3Int64> wide_;
   fmi3EnterEventModeTYPE* enter_event_ = nullptr;
   fmi3UpdateDiscreteStatesTYPE* update_discrete_ = nullptr;
   fmi3EnterContinuousTimeModeTYPE* enter_continuous_ = nullptr;

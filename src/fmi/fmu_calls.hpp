@@ -49,6 +49,9 @@ class FmuCalls {
   virtual void set_reals(std::span<const std::uint32_t> vr, const double* in) = 0;
   virtual void set_integers(std::span<const std::uint32_t> vr, const std::int32_t* in) = 0;
   virtual void set_booleans(std::span<const std::uint32_t> vr, const std::int32_t* in) = 0;
+  // FMI 3 Int64 and Enumeration values, converted from and to doubles.
+  virtual void get_int64s(std::span<const std::uint32_t> vr, double* out) = 0;
+  virtual void set_int64s(std::span<const std::uint32_t> vr, const double* in) = 0;
 
   // Model Exchange.
   virtual void enter_event_mode() = 0;

@@ -33,9 +33,10 @@ FmuInstance::FmuInstance(FmuModel& model) : model_(model) {
 
 void FmuInstance::set(const RefList& list, ValueType type) {
   if (list.vr.empty()) return;
-  if (type == ValueType::real) {
+  if (held_as_double(type)) {
     for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_reals_[i] = reals_[list.slot[i]];
-    calls_->set_reals(list.vr, scratch_reals_.data());
+    if (type == ValueType::real) calls_->set_reals(list.vr, scratch_reals_.data());
+    else calls_->set_int64s(list.vr, scratch_reals_.data());
     return;
   }
   for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_ints_[i] = ints_[list.slot[i]];
@@ -47,12 +48,14 @@ void FmuInstance::set_all(Typed& typed) {
   set(typed.real, ValueType::real);
   set(typed.integer, ValueType::integer);
   set(typed.boolean, ValueType::boolean);
+  set(typed.int64, ValueType::int64);
 }
 
 void FmuInstance::get(const RefList& list, ValueType type) {
   if (list.vr.empty()) return;
-  if (type == ValueType::real) {
-    calls_->get_reals(list.vr, scratch_reals_.data());
+  if (held_as_double(type)) {
+    if (type == ValueType::real) calls_->get_reals(list.vr, scratch_reals_.data());
+    else calls_->get_int64s(list.vr, scratch_reals_.data());
     for (std::size_t i = 0; i < list.slot.size(); ++i) reals_[list.slot[i]] = scratch_reals_[i];
     return;
   }
@@ -62,8 +65,10 @@ void FmuInstance::get(const RefList& list, ValueType type) {
 }
 
 bool FmuInstance::changed(const Typed& typed) const {
-  for (const auto s : typed.real.slot) {
-    if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) return true;
+  for (const auto* list : {&typed.real, &typed.int64}) {
+    for (const auto s : list->slot) {
+      if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) return true;
+    }
   }
   for (const auto* list : {&typed.integer, &typed.boolean}) {
     for (const auto s : list->slot) {
@@ -74,7 +79,9 @@ bool FmuInstance::changed(const Typed& typed) const {
 }
 
 void FmuInstance::remember(const Typed& typed) {
-  for (const auto s : typed.real.slot) shadow_reals_[s] = reals_[s];
+  for (const auto* list : {&typed.real, &typed.int64}) {
+    for (const auto s : list->slot) shadow_reals_[s] = reals_[s];
+  }
   for (const auto* list : {&typed.integer, &typed.boolean}) {
     for (const auto s : list->slot) shadow_ints_[s] = ints_[s];
   }
@@ -87,8 +94,10 @@ void FmuInstance::refuse_fixed_changes() const {
   std::size_t slot = 0;
   ValueType type = ValueType::real;
   bool differs = false;
-  for (const auto s : f.real.slot) {
-    if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) slot = s, differs = true;
+  for (const auto* list : {&f.real, &f.int64}) {
+    for (const auto s : list->slot) {
+      if (!differs && std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) slot = s, differs = true;
+    }
   }
   for (const auto* list : {&f.integer, &f.boolean}) {
     for (const auto s : list->slot) {
@@ -97,7 +106,7 @@ void FmuInstance::refuse_fixed_changes() const {
   }
   if (!differs) return;
   for (const auto& v : model_.map.variables) {
-    if (v.kind != plant::Kind::parameter || v.slot != slot || (v.type == ValueType::real) != (type == ValueType::real)) {
+    if (v.kind != plant::Kind::parameter || v.slot != slot || held_as_double(v.type) != (type == ValueType::real)) {
       continue;
     }
     throw Error(ErrorCode::validation,
@@ -135,6 +144,7 @@ void FmuInstance::read_values() {
   get(m.read.real, ValueType::real);
   get(m.read.integer, ValueType::integer);
   get(m.read.boolean, ValueType::boolean);
+  get(m.read.int64, ValueType::int64);
   if (me_) {
     const auto& x = me_->x();
     for (std::size_t i = 0; i < x.size(); ++i) reals_[m.state_slots[i]] = x[i];
@@ -213,7 +223,7 @@ std::int32_t FmuInstance::non_finite_state() const noexcept {
 
 void* FmuInstance::address(std::uint32_t variable) noexcept {
   const auto& v = model_.map.variables[variable];
-  return v.type == ValueType::real ? static_cast<void*>(&reals_[v.slot]) : static_cast<void*>(&ints_[v.slot]);
+  return held_as_double(v.type) ? static_cast<void*>(&reals_[v.slot]) : static_cast<void*>(&ints_[v.slot]);
 }
 
 }  // namespace cadmus::fmi

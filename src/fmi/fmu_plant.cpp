@@ -128,7 +128,7 @@ void check_period(const FmuModel& m, double& step, int& substeps) {
 
 void fill_plant_table(FmuModel& m) {
   for (const auto& v : m.map.variables) {
-    const auto type = v.type == ValueType::real ? CADMUS_F64 : CADMUS_I32;
+    const auto type = held_as_double(v.type) ? CADMUS_F64 : CADMUS_I32;
     m.infos.push_back({v.name.c_str(), v.unit.c_str(), static_cast<std::int32_t>(v.kind), type, 1, v.min, v.max});
   }
   double period = 0.0;

@@ -202,8 +202,7 @@ void read_fmi2(const Reader& r, const pugi::xml_node& root, ModelDescription& md
 // ---- FMI 3.0 ---------------------------------------------------------------
 
 const char* unsupported_fmi3_type(const std::string& element) {
-  static const char* const names[] = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32",
-                                      "Int64", "UInt64", "Enumeration"};
+  static const char* const names[] = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32", "UInt64"};
   for (const char* n : names) {
     if (element == n) return n;
   }
@@ -215,7 +214,8 @@ void refuse_fmi3_features(const Reader& r, const pugi::xml_node& n) {
   const std::string name = n.attribute("name").value();
   if (element == "Clock") r.fail(n, fmt::format("'{}' is a Clock: FMI 3 clocks are not supported", name));
   if (const char* t = unsupported_fmi3_type(element)) {
-    r.fail(n, fmt::format("'{}' is of type {}: Cadmus reads Float64, Int32 and Boolean variables of FMI 3", name, t));
+    r.fail(n, fmt::format("'{}' is of type {}: Cadmus reads Float64, Int32, Int64, Enumeration and Boolean "
+                          "variables of FMI 3", name, t));
   }
   if (n.child("Dimension")) r.fail(n, fmt::format("'{}' is an array: FMI 3 arrays are not supported", name));
   if (n.attribute("clocks")) r.fail(n, fmt::format("'{}' is clocked: FMI 3 clocks are not supported", name));
@@ -245,6 +245,7 @@ void read_fmi3(const Reader& r, const pugi::xml_node& root, ModelDescription& md
       if (element == "Float64") v.type = ValueType::real;
       else if (element == "Int32") v.type = ValueType::integer;
       else if (element == "Boolean") v.type = ValueType::boolean;
+      else if (element == "Int64" || element == "Enumeration") v.type = ValueType::int64;
       else r.fail(n, fmt::format("unknown variable element <{}>", element));
       v.variability = variability_of(r, n, v.type);
       typed_attributes(r, n, types, v);

@@ -16,7 +16,10 @@ namespace cadmus::fmi {
 
 enum class Causality { parameter, calculated_parameter, input, output, local, independent };
 enum class Variability { constant, fixed, tunable, discrete, continuous };
-enum class ValueType { real, integer, boolean };
+// int64: FMI 3 Int64 and Enumeration, held as a double (exact to 2^53).
+enum class ValueType { real, integer, boolean, int64 };
+// Reals and int64s live in the plant's double storage; integers and booleans in int32.
+inline bool held_as_double(ValueType t) { return t == ValueType::real || t == ValueType::int64; }
 
 struct ModelVariable {
   std::string name;

@@ -50,7 +50,7 @@ VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
       e.min = v.min;
       e.max = v.max;
     }
-    if (v.type == ValueType::real) {
+    if (held_as_double(v.type)) {
       e.slot = m.reals++;
       m.real_start.push_back(v.start.value_or(0.0));
     } else {

@@ -19,7 +19,7 @@ struct Exposed {
   plant::Kind kind;
   ValueType type;
   double min, max;
-  std::size_t slot;  // into the reals (ValueType::real) or the ints
+  std::size_t slot;  // into the reals (held_as_double) or the ints
 };
 
 // Value references and the slots their values live in, side by side.
@@ -34,9 +34,16 @@ struct RefList {
 
 // One RefList per storage type.
 struct Typed {
-  RefList real, integer, boolean;
-  RefList& of(ValueType t) { return t == ValueType::real ? real : t == ValueType::integer ? integer : boolean; }
-  [[nodiscard]] std::size_t size() const { return real.vr.size() + integer.vr.size() + boolean.vr.size(); }
+  RefList real, integer, boolean, int64;
+  RefList& of(ValueType t) {
+    switch (t) {
+      case ValueType::real: return real;
+      case ValueType::integer: return integer;
+      case ValueType::boolean: return boolean;
+      case ValueType::int64: break;
+    }
+    return int64;
+  }
 };
 
 struct VariableMap {

@@ -2,7 +2,8 @@
  * section 2.4) from its model table: describe VERSION OUT.xml [DEFECT].
  * DEFECT makes one of the malformed-FMU corpus: version (fmiVersion 1.5),
  * undeclared-vr (ModelStructure names a variable that does not exist),
- * string and string-input (a String parameter, a String input),
+ * string and string-input (a String parameter, a String input), int64
+ * (FMI 3: an Enumeration parameter and an Int64 output past the table),
  * start-range (a start value outside its min/max), clock (an FMI 3 clock),
  * array (an FMI 3 array). */
 #include <stdio.h>
@@ -89,6 +90,10 @@ static void fmi3(const char* defect) {
          strcmp(defect, "version") == 0 ? "1.5" : "3.0", MODEL_NAME, MODEL_TOKEN);
   if (HAS_ME) printf("  <ModelExchange modelIdentifier=\"%s\"/>\n", MODEL_NAME);
   if (HAS_CS) printf("  <CoSimulation modelIdentifier=\"%s\"/>\n", MODEL_NAME);
+  if (strcmp(defect, "int64") == 0) {
+    printf("  <TypeDefinitions>\n    <EnumerationType name=\"Mode\">\n      <Item name=\"slow\" value=\"1\"/>\n"
+           "      <Item name=\"fast\" value=\"2\"/>\n    </EnumerationType>\n  </TypeDefinitions>\n");
+  }
   printf("  <DefaultExperiment startTime=\"0\" stepSize=\"%.17g\"/>\n", DEFAULT_STEP);
   printf("  <ModelVariables>\n");
   int start_defect_done = 0;
@@ -108,6 +113,12 @@ static void fmi3(const char* defect) {
            "<Start value=\"hello\"/></String>\n",
            N_VARS, strcmp(defect, "string-input") == 0 ? "input" : "parameter",
            strcmp(defect, "string-input") == 0 ? "discrete" : "fixed");
+  }
+  if (strcmp(defect, "int64") == 0) {
+    printf("    <Enumeration name=\"mode\" valueReference=\"%d\" causality=\"parameter\" variability=\"tunable\" "
+           "declaredType=\"Mode\" start=\"2\"/>\n", N_VARS);
+    printf("    <Int64 name=\"mode_out\" valueReference=\"%d\" causality=\"output\" variability=\"discrete\"/>\n",
+           N_VARS + 1);
   }
   if (strcmp(defect, "clock") == 0) printf("    <Clock name=\"tick\" valueReference=\"%d\" causality=\"input\"/>\n", N_VARS);
   if (strcmp(defect, "array") == 0) {

@@ -79,7 +79,7 @@ static int refuse_token(Instance* in, const char* token) {
 
 static Status check_refs(Instance* in, const unsigned* vr, size_t n) {
   for (size_t i = 0; i < n; ++i) {
-    if ((int)vr[i] >= N_VARS) {
+    if ((int)vr[i] >= MAX_VARS) { /* the corpus's extra variables live past N_VARS */
       say(in, 1, "logStatusError", "an undeclared value reference");
       return ERR;
     }
@@ -315,6 +315,20 @@ EXPORT fmi3Status fmi3GetInt32(fmi3Instance c, const fmi3ValueReference vr[], si
   if (n > MAX_VARS || get_values(c, vr, n, d) != fmi3OK) return fmi3Error;
   for (size_t i = 0; i < n; ++i) v[i] = (fmi3Int32)d[i];
   return fmi3OK;
+}
+EXPORT fmi3Status fmi3GetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Int64 v[], size_t nv) {
+  (void)nv;
+  double d[MAX_VARS];
+  if (n > MAX_VARS || get_values(c, vr, n, d) != fmi3OK) return fmi3Error;
+  for (size_t i = 0; i < n; ++i) v[i] = (fmi3Int64)d[i];
+  return fmi3OK;
+}
+EXPORT fmi3Status fmi3SetInt64(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const fmi3Int64 v[], size_t nv) {
+  (void)nv;
+  double d[MAX_VARS];
+  if (n > MAX_VARS) return fmi3Error;
+  for (size_t i = 0; i < n; ++i) d[i] = (double)v[i];
+  return set_values(c, vr, n, d);
 }
 EXPORT fmi3Status fmi3GetBoolean(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Boolean v[], size_t nv) {
   (void)nv;

@@ -229,6 +229,18 @@ TEST_P(Versions, IntegerAndBooleanVariablesGoBothWays) {
   }
 }
 
+TEST(Fmi3, Int64AndEnumerationVariablesGoBothWays) {
+  for (const char* interface : {"model_exchange", "co_simulation"}) {
+    auto p = load_fmu(fmus / "int_bool_int64_fmi3.fmu", options(interface, 0.1));
+    EXPECT_EQ(p.variables()[p.index_of("mode")].kind, Kind::parameter);
+    EXPECT_EQ(p.variables()[p.index_of("mode")].type, cadmus::plant::Type::f64) << "held as a double";
+    EXPECT_EQ(p.handle("mode_out").get(), 2.0) << interface << ": the start value went in and came back";
+    p.handle("mode").set(5e9);  // past int32
+    p.step_checked();
+    EXPECT_EQ(p.handle("mode_out").get(), 5e9) << interface << ": a tunable Enumeration set during the run";
+  }
+}
+
 TEST_P(Versions, StatesSetFromOutsideAreTakenByTheFmu) {
   auto p = load_fmu(fmu("linear", GetParam()), options("model_exchange", 0.001));
   p.handle("x").set(0.5);

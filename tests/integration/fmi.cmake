@@ -78,6 +78,7 @@ fmu_archive(bad_string_input_fmi2 linear 2 DEFECT string-input)
 fmu_archive(bad_string_input_fmi3 linear 3 DEFECT string-input)
 fmu_archive(string_parameter_fmi2 linear 2 DEFECT string)
 fmu_archive(string_parameter_fmi3 linear 3 DEFECT string)
+fmu_archive(int_bool_int64_fmi3 int_bool 3 DEFECT int64)
 fmu_archive(bad_clock linear 3 DEFECT clock)
 fmu_archive(bad_array linear 3 DEFECT array)
 
