@@ -8,6 +8,7 @@
 #include "campaign_command.hpp"
 #include "demo_spindle.hpp"
 #include "export_command.hpp"
+#include "export_fmu_command.hpp"
 #include "generate_cutting_forces.hpp"
 #include "grade_command.hpp"
 #include "plant_commands.hpp"
@@ -129,6 +130,8 @@ int main(int argc, char** argv) {
 
   cadmus::app::ExportOptions export_options;
   auto* export_cmd = cadmus::app::add_export_subcommand(app, export_options);
+  cadmus::app::ExportFmuOptions export_fmu_options;
+  auto* export_fmu_cmd = cadmus::app::add_export_fmu_subcommand(app, export_fmu_options);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -147,6 +150,7 @@ int main(int argc, char** argv) {
     if (campaign_cmd->parsed()) return cadmus::app::campaign_command(campaign);
     if (campaign_run_cmd->parsed()) return cadmus::app::campaign_run_command(campaign_run);
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
+    if (export_fmu_cmd->parsed()) return cadmus::app::export_fmu_command(export_fmu_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
     if (run_cmd->parsed()) {
       // A file that is missing or not YAML is read as the scenario it was meant to be
