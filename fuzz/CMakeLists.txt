@@ -10,7 +10,7 @@ if(CADMUS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 set(cadmus_fuzz_targets protoc16 udp_frame log_reader http_request command_json plant_file
-    scenario_file gcode)
+    scenario_file gcode fmi_model_description fmu_archive)
 foreach(t ${cadmus_fuzz_targets})
   add_executable(fuzz_${t} fuzz_${t}.cpp)
   target_link_libraries(fuzz_${t} PRIVATE cadmus_all cadmus_warnings)

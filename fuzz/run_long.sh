@@ -10,7 +10,8 @@ build=$1 runs=${2:-10000000}
 shift $(($# > 1 ? 2 : 1))
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(protoc16 udp_frame log_reader http_request command_json plant_file scenario_file gcode)
+  targets=(protoc16 udp_frame log_reader http_request command_json plant_file scenario_file gcode
+    fmi_model_description fmu_archive)
 fi
 printf '| target | executions | cov | ft | corpus | seconds | exec/s |\n|---|---:|---:|---:|---:|---:|---:|\n'
 for t in "${targets[@]}"; do
