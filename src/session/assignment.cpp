@@ -70,4 +70,13 @@ void check_assignment(const plant::Plant& plant, const Assignment& a, const std:
   if (const auto problem = plant::range_problem(info, a.value); !problem.empty()) refuse(origin, problem);
 }
 
+run::Command variable_command(run::CommandKind kind, const Assignment& a, double value) {
+  run::Command c;
+  c.kind = kind;
+  c.variable = static_cast<std::uint32_t>(a.variable);
+  c.element = static_cast<std::uint32_t>(a.element);
+  c.value = value;
+  return c;
+}
+
 }  // namespace cadmus

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "cadmus/plant/plant.hpp"
+#include "cadmus/run/command_queue.hpp"
 
 namespace cadmus {
 
@@ -28,5 +29,9 @@ Assignment parse_assignment(const plant::Plant& plant, const std::string& text, 
 // Throws cadmus::Error (validation) for a constant or an output, or a value
 // outside the variable's [min, max].
 void check_assignment(const plant::Plant& plant, const Assignment& a, const std::string& origin);
+
+// The command that applies `value` to the assignment's element between steps
+// (set_variable, offset_variable or scale_disturbance), as the monitor's are.
+run::Command variable_command(run::CommandKind kind, const Assignment& a, double value);
 
 }  // namespace cadmus

@@ -213,12 +213,7 @@ void Session::set(std::string_view name, double value) {
     s.plant->refresh_outputs();
     return;
   }
-  run::Command c;
-  c.kind = run::CommandKind::set_variable;
-  c.variable = static_cast<std::uint32_t>(a.variable);
-  c.element = static_cast<std::uint32_t>(a.element);
-  c.value = value;
-  s.executive->apply(c, run::EventSource::api);
+  s.executive->apply(variable_command(run::CommandKind::set_variable, a, value), run::EventSource::api);
 }
 
 const run::RecordLayout& Session::layout() const noexcept { return impl_->layout; }

@@ -61,12 +61,7 @@ void Session::offset(std::string_view name, double delta) {
     s.plant->refresh_outputs();
     return;
   }
-  run::Command c;
-  c.kind = run::CommandKind::offset_variable;
-  c.variable = static_cast<std::uint32_t>(a.variable);
-  c.element = static_cast<std::uint32_t>(a.element);
-  c.value = delta;
-  s.executive->apply(c, run::EventSource::api);
+  s.executive->apply(variable_command(run::CommandKind::offset_variable, a, delta), run::EventSource::api);
 }
 
 void Session::scale_disturbance(std::string_view name, double factor) {
@@ -85,12 +80,7 @@ void Session::scale_disturbance(std::string_view name, double factor) {
     refuse(origin, "no source feeds " + std::string(name) + " in this scenario (its `disturbances:` names none)");
   }
   start();
-  run::Command c;
-  c.kind = run::CommandKind::scale_disturbance;
-  c.variable = static_cast<std::uint32_t>(a.variable);
-  c.element = static_cast<std::uint32_t>(a.element);
-  c.value = factor;
-  s.executive->apply(c, run::EventSource::api);
+  s.executive->apply(variable_command(run::CommandKind::scale_disturbance, a, factor), run::EventSource::api);
 }
 
 void Session::sensor_fault(int register_id, std::string_view kind, double value) {
