@@ -13,7 +13,9 @@ set(external "")
 foreach(line ${lines})
   if(line MATCHES "^([A-Za-z_][A-Za-z0-9_.@]*) U")
     set(symbol ${CMAKE_MATCH_1})
-    if(NOT symbol MATCHES "^cadmus_")
+    # A sanitizer build instruments the library: calls into the sanitizer's
+    # runtime are the build's, not the firmware's.
+    if(NOT symbol MATCHES "^cadmus_" AND NOT symbol MATCHES "^__(asan|ubsan|tsan|msan|lsan|sanitizer|sancov)_")
       list(APPEND external ${symbol})
     endif()
   endif()

@@ -10,7 +10,7 @@ mkdir -p "$found"
 log=$found.log
 # A fixed seed: the same executions on every run, so a failure repeats.
 # New inputs go to the first folder (the build's), never to the tree's.
-if ! "$fuzzer" -runs="$runs" -seed=1 -max_len=4096 -print_final_stats=1 "$@" \
+if ! "$fuzzer" -runs="$runs" -seed=1 -max_len=4096 -print_final_stats=1 -artifact_prefix="$found-" "$@" \
     "$found" "$seeds" > "$log" 2>&1; then
   tail -60 "$log"
   echo "run_fuzzer: $(basename "$fuzzer") failed; the input is beside the log above ($found)" >&2

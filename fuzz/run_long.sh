@@ -20,7 +20,7 @@ for t in "${targets[@]}"; do
   found=$build/fuzz/long/$t
   mkdir -p "$found"
   start=$(date +%s)
-  "$bin" -runs="$runs" -max_len=4096 -print_final_stats=1 "$found" "$repo/fuzz/corpus/$t" \
+  "$bin" -runs="$runs" -max_len=4096 -print_final_stats=1 -artifact_prefix="$found-" "$found" "$repo/fuzz/corpus/$t" \
     > "$found.log" 2>&1 || { tail -40 "$found.log"; echo "run_long: $t failed (see $found.log)" >&2; exit 1; }
   secs=$(( $(date +%s) - start ))
   done_line=$(grep -E '^#[0-9]+ +DONE' "$found.log" | tail -1)

@@ -107,7 +107,9 @@ Block read_block(const BlockReader& reader, const std::vector<Word>& words) {
   for (const Word& w : words) {
     switch (w.letter) {
       case 'G': {
-        const bool whole = w.value == std::floor(w.value);
+        // Only a small whole number can be a G word; anything else (G2.5, G1e12)
+        // is unknown, and is never converted: a huge value does not fit an int.
+        const bool whole = w.value == std::floor(w.value) && std::fabs(w.value) < 1000.0;
         const int g = whole ? static_cast<int>(w.value) : -1;
         if (whole && g >= 0 && g <= 3) {
           if (b.motion) reader.fail(w.column, "two motion modes (G0-G3) in one block");

@@ -110,7 +110,9 @@ constexpr double r2_m = 0.150;
 
 TEST(GearBacklash, OffsetIsAlongThePitchLine) {
   const GearBacklash mesh(r1_m, r2_m, 1e-6, 1e5);
-  EXPECT_DOUBLE_EQ(mesh.offset_m(0.3, 0.01), r1_m * 0.3 - r2_m * 0.01);
+  // Not at 0.3 and 0.01, where the two terms cancel to a few 1e-20 m whose
+  // sign depends on the compiler's rounding of the products.
+  EXPECT_DOUBLE_EQ(mesh.offset_m(0.3, 0.002), r1_m * 0.3 - r2_m * 0.002);
   EXPECT_DOUBLE_EQ(mesh.offset_rate_m_s(2.0, -1.0), r1_m * 2.0 + r2_m * 1.0);
 }
 
