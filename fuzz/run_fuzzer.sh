@@ -16,4 +16,4 @@ if ! "$fuzzer" -runs="$runs" -seed=1 -max_len=4096 -print_final_stats=1 -artifac
   echo "run_fuzzer: $(basename "$fuzzer") failed; the input is beside the log above ($found)" >&2
   exit 1
 fi
-grep -E '^#[0-9]+ +DONE' "$log" || tail -3 "$log"
+grep -E '^#[0-9]+[[:space:]]+DONE' "$log" || tail -3 "$log"

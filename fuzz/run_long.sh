@@ -23,7 +23,7 @@ for t in "${targets[@]}"; do
   "$bin" -runs="$runs" -max_len=4096 -print_final_stats=1 -artifact_prefix="$found-" "$found" "$repo/fuzz/corpus/$t" \
     > "$found.log" 2>&1 || { tail -40 "$found.log"; echo "run_long: $t failed (see $found.log)" >&2; exit 1; }
   secs=$(( $(date +%s) - start ))
-  done_line=$(grep -E '^#[0-9]+ +DONE' "$found.log" | tail -1)
+  done_line=$(grep -E '^#[0-9]+[[:space:]]+DONE' "$found.log" | tail -1)
   execs=$(sed -E 's/^#([0-9]+).*/\1/' <<<"$done_line")
   cov=$(grep -oE 'cov: [0-9]+' <<<"$done_line" | cut -d' ' -f2)
   ft=$(grep -oE 'ft: [0-9]+' <<<"$done_line" | cut -d' ' -f2)
