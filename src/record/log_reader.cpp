@@ -277,20 +277,16 @@ LogReader::Outcome LogReader::read_chunk(Source& in) {
 std::optional<std::uint64_t> LogReader::resynchronise(Source& in, std::uint64_t bad) {
   static constexpr unsigned char magic[4] = {chunk_magic & 0xFF, chunk_magic >> 8 & 0xFF,
                                              chunk_magic >> 16 & 0xFF, chunk_magic >> 24 & 0xFF};
-  const std::string problem = last_problem_;
   for (std::uint64_t from = bad + 1;;) {
     const auto candidate = in.find(magic, from);
-    if (!candidate) break;
+    if (!candidate) return std::nullopt;
     in.seek(*candidate);
     if (intact_chunk_at(in)) {
-      last_problem_ = problem;
       tail_problem_.clear();  // a truncated-looking chunk with more after it was damage
       return candidate;
     }
     from = *candidate + 1;
   }
-  last_problem_ = problem;
-  return std::nullopt;
 }
 
 // Whether a whole chunk that could come next starts at the position: its
