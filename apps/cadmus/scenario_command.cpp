@@ -64,7 +64,7 @@ void announce(const Session& session, const ScenarioRunOptions& o) {
   const auto& link = session.controller_device();
   fmt::print("running {} ({} clock, seed {}){}\n", o.file, r.clock, r.seed,
              session.link_description().empty() ? "" : ", link " + session.link_description());
-  if (!link.empty() && r.clock == "lockstep" && !session.starts_controller()) {
+  if (!link.empty() && session.waits_for_first_commands() && !session.starts_controller()) {
     const double timeout = session.start_timeout_s();
     fmt::print("waiting for the controller's first commands on {}{}\n", session.connect_to(),
                timeout > 0.0 ? fmt::format(" (for {:g} s)", timeout) : " (Ctrl-C ends the run)");

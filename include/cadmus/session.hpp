@@ -134,8 +134,11 @@ class Session {
   // Where a controller started by hand connects: "UDP port 5600", "Modbus TCP port 1502", a device.
   [[nodiscard]] std::string connect_to() const;
   [[nodiscard]] bool starts_controller() const noexcept;  // the scenario names a controller program
-  // Lockstep: how long the first commands are waited for (0: no limit).
+  // How long the first commands are waited for (0: no limit).
   [[nodiscard]] double start_timeout_s() const noexcept;
+  // The first step waits for the controller's first complete set of commands
+  // (lockstep; realtime and scaled unless `start: now`).
+  [[nodiscard]] bool waits_for_first_commands() const noexcept;
   [[nodiscard]] const std::vector<std::string>& warnings() const noexcept;
 
   // Each returns running while the run goes on, or how it ended. A lockstep

@@ -27,7 +27,6 @@ std::string substitute(std::string arg, const std::string& key, const std::strin
   return arg;
 }
 
-// Polls waitpid for up to `seconds`; true when the child has exited.
 // argv[0] as given when it has a slash; else the first match on PATH; else the
 // reference controller's build folder, so a scenario can name the program
 // that this build made without anyone editing PATH.
@@ -38,6 +37,7 @@ std::string locate(const std::string& program) {
   return program;  // posix_spawn then names it in its error
 }
 
+// Polls waitpid for up to `seconds`; true when the child has exited.
 bool wait_for(pid_t pid, double seconds, int& status) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   do {
@@ -96,6 +96,8 @@ bool ControllerProcess::running() {
   if (waitpid(pid_, &status_, WNOHANG) == pid_) exited_ = true;
   return !exited_;
 }
+
+std::string ControllerProcess::ending() const { return exited_ ? describe(status_) : "running"; }
 
 std::string ControllerProcess::finish(double timeout_s) {
   if (pid_ <= 0) return "not running";

@@ -27,6 +27,8 @@ class ControllerProcess {
   std::string finish(double timeout_s);
   // True while the program has not exited (reaps it, without waiting, if it has).
   [[nodiscard]] bool running();
+  // Once running() has seen it exit: "exited with 3", "killed by signal 11".
+  [[nodiscard]] std::string ending() const;
   [[nodiscard]] const std::string& program() const noexcept { return program_; }
 
  private:

@@ -327,6 +327,7 @@ bool Executive::run_offline(RunResult& result, const Hold& hold) {
   for (;;) {
     if (const auto n = next(hold); n != Next::step) return n == Next::end;
     if (link_) link_->poll(std::chrono::nanoseconds(0));
+    if (options_.controller && controller_ended(result, monotonic_ns())) return true;
     if (!may_step()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));  // paused: wait for commands
       continue;
@@ -336,8 +337,6 @@ bool Executive::run_offline(RunResult& result, const Hold& hold) {
 }
 
 bool Executive::run_lockstep(RunResult& result, const Hold& hold) {
-  const auto stall = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(options_.clock.stall_timeout_s));
   for (;;) {
     if (const auto n = next(hold); n != Next::step) return n == Next::end;
     if (paused_ && !single_step_) {  // the controller waits for its reply meanwhile
@@ -345,29 +344,10 @@ bool Executive::run_lockstep(RunResult& result, const Hold& hold) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
       continue;
     }
-    // The first commands may take longer: a board being reset, a program
-    // started by hand on the printed device.
-    const bool first = plant_.step_index() == 0;
-    const double limit_s = first ? options_.clock.start_timeout_s : options_.clock.stall_timeout_s;
-    auto now = Clock::now();
-    const auto deadline = limit_s > 0.0 ? now + (first ? std::chrono::duration_cast<Clock::duration>(
-                                                             std::chrono::duration<double>(limit_s))
-                                                       : stall)
-                                        : Clock::time_point::max();
-    // next() has just looked at the stop, interrupt and hold requests; they
-    // are looked at again only when a wait ends without a step, so that a
-    // cycle reads the clock once and a prompt controller costs nothing more.
-    for (;;) {
-      if (now >= deadline) {
-        result.status = RunStatus::stalled;
-        result.reason = fmt::format("no {}complete set of commands for {:g} s", first ? "first " : "", limit_s);
-        return true;
-      }
-      const auto wait = std::min<Clock::duration>(deadline - now, std::chrono::milliseconds(100));
-      if (link_->poll(wait) == link::PollResult::step_requested) break;
-      if (ended_by_request(result)) return true;
-      if (hold.request && hold.request->load()) return false;
-      now = Clock::now();
+    switch (wait_for_commands(result, hold, plant_.step_index() == 0)) {
+      case Wait::commands: break;
+      case Wait::hold: return false;
+      case Wait::end: return true;
     }
     (void)may_step();
     if (!step_once(result)) return true;
@@ -397,11 +377,16 @@ void Executive::hold_pace() noexcept {
 bool Executive::run_clocked(RunResult& result, const Hold& hold, double wall_period_s) {
   // At least 1 ns: the scenario check refuses periods that round to nothing.
   const auto period = std::max<std::int64_t>(1, std::llround(wall_period_s * 1e9));
+  if (!clock_started_) {  // the plant must not run before its controller exists
+    if (const auto w = wait_for_start(result, hold); w != Wait::commands) return w == Wait::end;
+    clock_started_ = true;
+  }
   std::int64_t deadline = monotonic_ns() + period;  // each advance() starts a period anew
   for (;;) {
     if (const auto n = next(hold); n != Next::step) return n == Next::end;
     sleep_until_ns(deadline);
     const std::int64_t woke = monotonic_ns();
+    if (controller_ended(result, woke)) return true;
     if (link_) link_->poll(std::chrono::nanoseconds(0));
     if (!may_step()) {  // paused: keep the period, re-anchored, so resuming starts on time
       deadline = woke + period;

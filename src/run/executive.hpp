@@ -28,6 +28,8 @@ class RegisterMap;
 
 namespace cadmus::run {
 
+class ControllerProcess;
+
 // An applied event as the loop logs it: plain data, no text (the report
 // writes the text once the run is over).
 struct EventLogEntry {
@@ -69,6 +71,9 @@ struct ExecutiveOptions {
   CommandQueue* commands = nullptr;  // from the monitor: applied between steps
   LiveStatus* live = nullptr;        // updated after every step
   bool start_paused = false;
+  // A program Cadmus started at the link's other end: its exit ends the run,
+  // in every clock, as failed ("controller exited with 3").
+  ControllerProcess* controller = nullptr;
 };
 
 class Executive {
@@ -97,6 +102,7 @@ class Executive {
 
  private:
   enum class Next { step, hold, end };
+  enum class Wait { commands, hold, end };
   Next next(const Hold& hold);  // also applies pending commands
   bool step_once(RunResult& result);  // false: the run ends (result says why)
   void apply_commands() noexcept;
@@ -119,6 +125,15 @@ class Executive {
   bool run_lockstep(RunResult& result, const Hold& hold);
   void hold_pace() noexcept;
   bool run_clocked(RunResult& result, const Hold& hold, double wall_period_s);
+  // Polls the link until every command register has been written since the
+  // last step, for at most start_timeout (first) or stall_timeout (0: no limit).
+  Wait wait_for_commands(RunResult& result, const Hold& hold, bool first);
+  // Realtime and scaled: the same before the clock starts, unless `start: now`.
+  Wait wait_for_start(RunResult& result, const Hold& hold);
+  // True (the result says why) once a controller Cadmus started has exited;
+  // with now_ns, looks at most every controller_check_ns, so a step costs nothing.
+  bool controller_ended(RunResult& result);
+  bool controller_ended(RunResult& result, std::int64_t now_ns);
 
   plant::Plant& plant_;
   ResolvedScenario& scenario_;
@@ -133,6 +148,8 @@ class Executive {
   bool event_this_step_ = false;
   bool paused_ = false;
   bool single_step_ = false;
+  bool clock_started_ = false;       // realtime/scaled: the first commands have come
+  std::int64_t controller_check_ns_ = 0;  // when controller_ended() looks next
   bool stop_requested_ = false;
   std::int64_t run_start_ns_ = 0;
   std::int64_t pace_anchor_ns_ = -1;  // paced lockstep: wall time at pace_anchor_s_

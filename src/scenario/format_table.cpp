@@ -11,7 +11,7 @@ const std::vector<std::string_view> pulse{"pulse"}, random{"random"}, recorded{"
     csv{"csv"}, gcode{"gcode"}, with_file{"float32", "csv", "gcode"}, serial{"serial", "modbus_rtu"},
     udp{"udp", "modbus_tcp"}, modbus{"modbus_tcp", "modbus_rtu"}, rtu{"modbus_rtu"}, tcp{"modbus_tcp"},
     byte_streams{"serial", "modbus_rtu", "modbus_tcp"},
-    lockstep{"lockstep"}, clocked{"realtime", "scaled"};
+    lockstep{"lockstep"}, clocked{"realtime", "scaled"}, waits_first{"lockstep", "realtime", "scaled"};
 
 std::vector<Section> make_sections() {
   return {
@@ -41,7 +41,9 @@ std::vector<Section> make_sections() {
         {"factor", "number", "1", {}, "simulated seconds per wall second", {"scaled"}},
         {"stall_timeout", "seconds", "2", {}, "wall time without a complete command set that ends the run", lockstep},
         {"start_timeout", "seconds", "stall_timeout or 0", {}, "the same for the first commands; 0: no limit",
-         lockstep},
+         waits_first},
+        {"start", "choice", "commands", {"commands", "now"},
+         "the clock starts at the first complete set of commands, or at once", clocked},
         {"pace", "number", "0", {}, "at most this many simulated s per wall s; 0: no limit", lockstep},
         {"priority", "whole number", "0", {}, "SCHED_FIFO priority 1 to 99; 0: do not ask", clocked},
         {"cpu", "whole number", "-1", {}, "pin the executive thread to this CPU; -1: do not", {}},

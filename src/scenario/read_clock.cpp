@@ -32,6 +32,9 @@ void timeouts(SectionReader& r, const YAML::Node& n, ClockSpec& c) {
     if (!(c.start_timeout_s >= 0.0)) r.error(s, "start timeout must be 0 (no limit) or a time in seconds");
     else r.seconds_in_range(s, "start_timeout", c.start_timeout_s);
   }
+  if (const auto s = n["start"]) {
+    r.choose<bool>(s, "clock start", {{"commands", true}, {"now", false}}, c.start_on_commands);
+  }
   if (const auto p = n["pace"]) {
     c.pace = r.number(p, "clock pace").value_or(0.0);
     if (!(c.pace >= 0.0)) r.error(p, "clock pace must be 0 (no limit) or simulated seconds per wall second");

@@ -30,6 +30,9 @@ struct ClockSpec {
   // lockstep: wall seconds to wait for the first complete command set; 0 = no
   // limit; unset (< 0): stall_timeout with a controller Cadmus starts, else no limit
   double start_timeout_s = -1.0;
+  // realtime/scaled: the clock starts once every command register has been
+  // written (`start: commands`), or at once (`start: now`)
+  bool start_on_commands = true;
   int priority = 0;              // realtime/scaled: SCHED_FIFO priority, 0 = do not ask
   int cpu = -1;                  // pin the executive thread to this CPU, -1 = do not
   OverrunPolicy overrun = OverrunPolicy::skip;

@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -28,6 +29,7 @@ run::ExecutiveOptions executive_options(Session::Impl& s) {
   eo.commands = s.monitor ? &s.commands : nullptr;
   eo.live = &s.live;
   eo.start_paused = s.spec.monitor.enabled && s.spec.monitor.start_paused;
+  eo.controller = s.controller.get();
   return eo;
 }
 
@@ -270,6 +272,14 @@ std::string Session::link_description() const {
 }
 bool Session::starts_controller() const noexcept { return impl_->spec.controller.has_value(); }
 double Session::start_timeout_s() const noexcept { return impl_->spec.clock.start_timeout_s; }
+bool Session::waits_for_first_commands() const noexcept {
+  const auto& c = impl_->spec.clock;
+  if (c.mode == scenario::ClockMode::lockstep) return true;
+  const bool clocked = c.mode == scenario::ClockMode::realtime || c.mode == scenario::ClockMode::scaled;
+  return clocked && c.start_on_commands && impl_->spec.link.transport != scenario::Transport::none &&
+         std::any_of(impl_->spec.link.registers.begin(), impl_->spec.link.registers.end(),
+                     [](const auto& r) { return r.spec.direction == link::Direction::command; });
+}
 const std::vector<std::string>& Session::warnings() const noexcept { return impl_->report.warnings; }
 
 run::RunStatus Session::step(std::int64_t periods) {

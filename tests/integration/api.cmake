@@ -33,3 +33,9 @@ cadmus_test(test_session_commands integration api/test_session_commands.cpp)
 target_compile_definitions(test_session_commands PRIVATE
   CADMUS_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/plant-cache")
 add_dependencies(test_session_commands cadmus_reference_controller)
+
+# The controller and the clocks: the first commands start the clock, an exit ends the run.
+cadmus_test(test_session_controller integration api/test_session_controller.cpp)
+target_compile_definitions(test_session_controller PRIVATE
+  CADMUS_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/plant-cache")
+add_dependencies(test_session_controller cadmus_reference_controller)

@@ -2,8 +2,8 @@
 // the spindle ramp closed by the reference controller's control law called
 // directly must equal, sample for sample, the runs over a pty pair and over
 // UDP on loopback (each through `cadmus run` with the reference controller
-// program at the link's far end). Also: a silent controller ends the run as
-// stalled with its recording complete; scripted events act at their step.
+// program at the link's far end). Also: a controller that exits ends the run as
+// failed at once with its recording complete; scripted events act at their step.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -95,12 +95,12 @@ TEST_F(ExecutiveRuns, PtyAndUdpRunsEqualTheInProcessLoopSampleForSample) {
   EXPECT_NEAR(std::stod(cells[2]), 125.66, 3.0);
 }
 
-TEST_F(ExecutiveRuns, ASilentControllerEndsTheRunAsStalledWithTheRecordingComplete) {
+TEST_F(ExecutiveRuns, AControllerThatExitsEndsTheRunAtOnceWithTheRecordingComplete) {
   std::string output;
-  const fs::path scenario = source_dir / "tests" / "scenarios" / "spindle_silent_controller.yaml";
-  EXPECT_EQ(cadmus_run(scenario, work_dir / "silent.csv", output), 2) << output;
-  EXPECT_NE(output.find("run stalled: no complete set of commands for 1.5"), std::string::npos) << output;
-  const auto rows = lines_of(work_dir / "silent.csv");
+  const fs::path scenario = source_dir / "tests" / "scenarios" / "spindle_exiting_controller.yaml";
+  EXPECT_EQ(cadmus_run(scenario, work_dir / "exited.csv", output), 1) << output;
+  EXPECT_NE(output.find("run failed: controller exited with 0"), std::string::npos) << output;
+  const auto rows = lines_of(work_dir / "exited.csv");
   ASSERT_EQ(rows.size(), 302u) << "header, the initial row and the 300 steps the controller drove";
   EXPECT_EQ(rows.back().rfind("0.3,", 0), 0u) << rows.back();
   const auto columns = std::count(rows.front().begin(), rows.front().end(), ',');
