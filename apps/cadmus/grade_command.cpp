@@ -161,6 +161,32 @@ std::string label(const campaign::RunResult& r) {
   return out;
 }
 
+// The campaign grade wrote, read back; a problem in it is one of the options the
+// user typed, so it is said of `--vary NAME`, not of a line of the generated file.
+campaign::Campaign read_as_typed(const fs::path& file) {
+  try {
+    return campaign::read_campaign(file);
+  } catch (const Error& e) {
+    if (e.diagnostics().empty()) throw;
+    std::vector<Diagnostic> typed;
+    for (auto d : e.diagnostics()) {
+      static constexpr std::string_view grid = "grid parameter '";
+      if (d.file == file.string() && d.message.rfind(grid, 0) == 0) {
+        const auto end = d.message.find('\'', grid.size());
+        const std::string name = d.message.substr(grid.size(), end - grid.size());
+        std::string rest = d.message.substr(end + 1);
+        if (const auto set = rest.find("--set " + name + ": "); set != std::string::npos)
+          rest.erase(set, name.size() + 8);  // the value's own check speaks of --set
+        d.message = "--vary " + name + rest;
+        d.file = "cadmus grade";
+        d.line = 0;
+      }
+      typed.push_back(std::move(d));
+    }
+    throw Error(e.code(), std::move(typed));
+  }
+}
+
 }  // namespace
 
 int grade_command(const GradeOptions& o) {
@@ -172,7 +198,7 @@ int grade_command(const GradeOptions& o) {
   std::ofstream(file) << campaign_text(o, axes);
   // Every name and value is checked first (the scenario, each varied name and
   // value against the plant), so a mistyped --vary fails at once.
-  const auto c = campaign::read_campaign(file);
+  const auto c = read_as_typed(file);
   const auto plans = campaign::plan_runs(c);
   // A grade is always graded afresh: the controller may have changed since.
   for (const auto& p : plans) fs::remove(campaign::result_path(c, p.index));

@@ -7,9 +7,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <utility>
+#include <vector>
 
 #include "cadmus/link/register_map.hpp"
 #include "scenario/scenario_spec.hpp"
+#include "plantdef/names.hpp"
 
 namespace cadmus::monitor {
 namespace {
@@ -67,10 +69,13 @@ std::optional<Refusal> read_variable(const json& body,
   if (it == body.end()) return Refusal{400, "field 'variable' is missing"};
   if (!it->is_string()) return Refusal{400, "field 'variable' is not a string"};
   const auto name = it->get<std::string>();
+  std::vector<std::string> names;
   for (index = 0; index < variables.size(); ++index) {
     if (variables[index].name == name) return std::nullopt;
+    names.push_back(variables[index].name);
   }
-  return Refusal{422, "the plant has no variable '" + name + "'"};
+  const auto near = plantdef::closest(name, names);
+  return Refusal{422, "the plant has no variable '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?")};
 }
 
 std::optional<Refusal> read_element(const json& body, const plant::VariableInfo& v,

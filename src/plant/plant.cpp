@@ -43,6 +43,14 @@ std::pair<double, double> storage_range(Type type) noexcept {
 }
 
 std::string range_problem(const VariableInfo& info, double value) {
+  // A whole-number type first: 0.5 for an int32 is wrong for that reason, whatever its range.
+  const bool whole = info.type != Type::f32 && info.type != Type::f64;
+  if (whole && std::isfinite(value) && value != std::trunc(value)) {
+    char text[160];
+    std::snprintf(text, sizeof text, "%g is not a whole number ('%s' is %s)", value, info.name.c_str(),
+                  std::string(to_string(info.type)).c_str());
+    return text;
+  }
   const auto [lo, hi] = storage_range(info.type);
   const double min = std::max(lo, info.min), max = std::min(hi, info.max);
   if (value >= min && value <= max) return {};

@@ -160,7 +160,9 @@ Declaration Parser::parse_declaration(const YAML::Node& key, const YAML::Node& v
         d.type = *type;
       } else {
         std::string message = "unknown type '" + *name + "' for " + context;
-        if (const auto hint = closest(*name, type_names()); !hint.empty()) {
+        if (const auto hint = type_alias(*name); !hint.empty()) {
+          message += " (did you mean '" + hint + "'?)";
+        } else if (const auto hint = closest(*name, type_names()); !hint.empty()) {
           message += " (did you mean '" + hint + "'?)";
         }
         error(t, message + "; types are float, double, int8..int64, uint8..uint64");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <utility>
 
 namespace cadmus::plantdef {
 namespace {
@@ -58,6 +59,20 @@ std::vector<std::string> type_names() {
   std::vector<std::string> names;
   for (const auto& r : rows) names.emplace_back(r.yaml);
   return names;
+}
+
+std::string type_alias(std::string_view name) {
+  // Spellings of numpy, Modelica, FMI, Rust, C and Python that name a type of the table.
+  static constexpr std::pair<std::string_view, std::string_view> aliases[] = {
+      {"float64", "double"}, {"f64", "double"}, {"real", "double"}, {"Real", "double"}, {"Float64", "double"},
+      {"float32", "float"},  {"f32", "float"},  {"Float32", "float"}, {"single", "float"},
+      {"int", "int32"},      {"Integer", "int32"}, {"long", "int64"}, {"short", "int16"}, {"char", "int8"},
+      {"i8", "int8"},        {"i16", "int16"}, {"i32", "int32"},   {"i64", "int64"},
+      {"u8", "uint8"},       {"u16", "uint16"}, {"u32", "uint32"}, {"u64", "uint64"},
+      {"unsigned", "uint32"}, {"bool", "uint8"}, {"boolean", "uint8"}, {"Boolean", "uint8"}};
+  for (const auto& [alias, type] : aliases)
+    if (alias == name) return std::string(type);
+  return {};
 }
 
 std::string_view cpp_type(plant::Type type) { return row(type).cpp; }

@@ -13,6 +13,9 @@ namespace cadmus::plantdef {
 
 std::optional<plant::Type> parse_type(std::string_view name);
 std::vector<std::string> type_names();
+// The plant-file name of a type spelt as other languages spell it (float64 ->
+// double, int -> int32, bool -> uint8, ...); empty when `name` is none of them.
+std::string type_alias(std::string_view name);
 // The C++ spelling used in generated code (double, std::int16_t, ...).
 std::string_view cpp_type(plant::Type type);
 bool is_integer(plant::Type type);

@@ -132,7 +132,8 @@ check("grade: missing controller", p.returncode == 1 and "run 1/1: error" in p.s
 # A mistyped --vary is refused before any run, named.
 p = subprocess.run([cadmus, "grade", scenario, "--vary", "wind_sed=1,2", "--out-dir", os.path.join(work, "grade_typo")],
                    capture_output=True, text=True)
-check("grade: mistyped vary", p.returncode == 1 and "has no variable 'wind_sed'" in p.stderr
+check("grade: mistyped vary", p.returncode == 1 and "--vary wind_sed: " in p.stderr
+      and "has no variable 'wind_sed'; did you mean 'wind_seed'?" in p.stderr and "campaign.yaml" not in p.stderr
       and not os.path.exists(os.path.join(work, "grade_typo", "run-1.log")), p.stderr.strip())
 
 # One-axis mode: the elevation follows the satellite exactly from the first

@@ -194,6 +194,13 @@ TEST(MonitorCommands, ReasonsNameTheCulprit) {
       std::string::npos);
   EXPECT_NE(reason(R"({"command":"set","variable":"b","value":1,"typo":1})").find("'typo'"),
             std::string::npos);
+  // The same words as --set and the scenario: the nearest name, the integer rule before the range.
+  EXPECT_NE(reason(R"({"command":"set","variable":"torque_comand","value":1})")
+                .find("no variable 'torque_comand'; did you mean 'torque_command'?"),
+            std::string::npos);
+  const auto fraction = reason(R"({"command":"set","variable":"taps","element":0,"value":2.5})");
+  EXPECT_NE(fraction.find("2.5 is not a whole number ('taps' is uint8)"), std::string::npos) << fraction;
+  EXPECT_EQ(fraction.find("range"), std::string::npos) << fraction;
 }
 
 TEST(MonitorCommands, WithoutKnownSensorsAnyRegisterIdIsPassedOn) {
