@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   std::string plant_file;
   auto* check_cmd = app.add_subcommand("check", "check a plant file (or a scenario with its plant); list every problem");
   check_cmd->add_option("FILE", plant_file, "plant.yaml or scenario.yaml")->required();
+  bool read_only = false;
+  check_cmd->add_flag("--no-compile", read_only,
+                      "a plant: only read and validate it, do not compile its equations");
   auto* build_cmd = app.add_subcommand("build", "compile a plant file (cached by content)");
   build_cmd->add_option("FILE", plant_file, "plant.yaml")->required();
   cadmus::app::OfflineRunOptions run;
@@ -144,7 +147,7 @@ int main(int argc, char** argv) {
         o.check_only = true;
         return cadmus::app::run_scenario_command(o);
       }
-      return cadmus::app::check_command(plant_file);
+      return cadmus::app::check_command(plant_file, !read_only);
     }
     if (grade_cmd->parsed()) return cadmus::app::grade_command(grade);
     if (campaign_cmd->parsed()) return cadmus::app::campaign_command(campaign);

@@ -19,14 +19,27 @@
 
 namespace cadmus::app {
 
-int check_command(const std::string& file) {
+int check_command(const std::string& file, bool compile) {
   const auto problems = plant::check_file(file);
   for (const auto& p : problems) fmt::print(stderr, "{}\n", p.text());
   if (!problems.empty()) {
     fmt::print(stderr, "{}: {} problem{}\n", file, problems.size(), problems.size() == 1 ? "" : "s");
     return 1;
   }
-  fmt::print("{}: ok\n", file);
+  if (!compile) {
+    fmt::print("{}: ok (not compiled)\n", file);
+    return 0;
+  }
+  try {
+    (void)plant::build_file(file);  // its warnings, at their lines, go to stderr
+  } catch (const Error& e) {
+    if (e.code() != ErrorCode::compile) throw;
+    const std::string what = e.what();
+    fmt::print(stderr, "{}", what.substr(what.find('\n') + 1));  // the messages, without "compiling ... failed"
+    fmt::print(stderr, "{}: its equations do not compile (the messages above are at its lines)\n", file);
+    return exit_status(e.code());
+  }
+  fmt::print("{}: ok (checked and compiled)\n", file);
   return 0;
 }
 

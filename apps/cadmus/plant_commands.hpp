@@ -10,7 +10,10 @@
 namespace cadmus::app {
 
 // Prints every problem as file:line:column: message; returns 0 when none.
-int check_command(const std::string& file);
+// Every problem of the plant file at its line; with `compile`, then its
+// equations compiled (and cached, as `build` does), so that an error in the
+// C++ shows at its YAML line too.
+int check_command(const std::string& file, bool compile);
 
 // Checks, generates and compiles (or finds in the cache); prints where the
 // shared object is. Returns 0 on success.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # cadmus check / build / run on plant files as a user writes them: a good one
 # builds once and then comes from the cache; a compile error is reported at
-# its YAML line and column and leaves no cache entry; a missing compiler is
+# its YAML line and column, by build and by check, and leaves no cache entry; a missing compiler is
 # named; a warning is shown at its YAML line; a state that becomes NaN stops
 # the run with its name; no plant the project ships draws a warning.
 set -uo pipefail
@@ -14,7 +14,8 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 expect_in() { grep -qF -- "$1" <<<"$2" || fail "expected '$1' in: $2"; }
 
 good=$plants/good/every_feature.yaml
-out=$("$cadmus" check "$good" 2>&1) || fail "check of a good file: $out"
+out=$("$cadmus" check --no-compile "$good" 2>&1) || fail "check of a good file: $out"
+expect_in "every_feature.yaml: ok (not compiled)" "$out"
 out=$("$cadmus" build "$good" 2>&1) || fail "build: $out"
 expect_in "built plant 'every_feature'" "$out"
 out=$("$cadmus" build "$good" 2>&1) || fail "second build: $out"
@@ -36,6 +37,14 @@ expect_in "has no variable 'nothing'" "$out"
 bad=$plants/compile_error/misspelt.yaml
 out=$("$cadmus" build "$bad" 2>&1) && fail "a misspelt equation compiled"
 expect_in "$bad:17:21: error: 'velocity' was not declared in this scope" "$out"
+# check compiles the equations too: the same message at the same line, without
+# the generated code's context or the build's own heading.
+out=$("$cadmus" check "$bad" 2>&1) && fail "check passed a misspelt equation"
+expect_in "$bad:17:21: error: 'velocity' was not declared in this scope" "$out"
+expect_in "$bad: its equations do not compile" "$out"
+grep -qE "compiling plant|In (member )?function|Plant_" <<<"$out" && fail "check showed more than the messages: $out"
+out=$("$cadmus" check "$good" 2>&1) || fail "check of a good file: $out"
+expect_in "every_feature.yaml: ok (checked and compiled)" "$out"
 ls "$CADMUS_CACHE_DIR" | grep -q misspelt && fail "a failed build left a cache entry"
 ls "$CADMUS_CACHE_DIR" | grep -q '^tmp-' && fail "a failed build left a work folder"
 
