@@ -31,11 +31,11 @@ registers:
 disturbances:
   # The cutting force's magnitude per axis, 30 s at 1 ms, repeated.
   fcut_x: {source: float32, file: forces/heavy_Fx.dat, end: repeat,
-           made_by: "cadmus cutting-forces --load heavy --out-dir scenarios/cnc/forces"}
+           made_by: "cadmus cutting-forces --load heavy --out-dir forces"}
   fcut_y: {source: float32, file: forces/heavy_Fy.dat, end: repeat,
-           made_by: "cadmus cutting-forces --load heavy --out-dir scenarios/cnc/forces"}
+           made_by: "cadmus cutting-forces --load heavy --out-dir forces"}
   fcut_z: {source: float32, file: forces/heavy_Fz.dat, end: repeat,
-           made_by: "cadmus cutting-forces --load heavy --out-dir scenarios/cnc/forces"}
+           made_by: "cadmus cutting-forces --load heavy --out-dir forces"}
   # The tool path: positions and speeds, trapezoidal feed at 0.5 m/s^2, G0 at 0.1 m/s.
   x_ref: {source: gcode, file: sample_part.ngc, axis: x, quantity: position, travel_min: -0.5, travel_max: 0.5}
   y_ref: {source: gcode, file: sample_part.ngc, axis: y, quantity: position, travel_min: -0.25, travel_max: 0.25}

@@ -63,8 +63,11 @@ ControllerProcess::ControllerProcess(std::vector<std::string> command, const std
   }
   program_ = command[0];
   command[0] = locate(command[0]);
+  // A relative path with a slash (./my_controller, bin/ctl) is relative to the folder the
+  // program runs in, as its arguments are: the scenario's, or the current one for a
+  // controller given on the command line. Made absolute before the chdir.
   if (command[0].find('/') != std::string::npos && command[0][0] != '/') {
-    command[0] = (std::filesystem::current_path() / command[0]).string();  // before the chdir
+    command[0] = (std::filesystem::absolute(folder.empty() ? "." : folder) / command[0]).lexically_normal().string();
   }
   std::vector<char*> argv;
   for (auto& arg : command) argv.push_back(arg.data());

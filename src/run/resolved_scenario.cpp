@@ -169,8 +169,11 @@ void Resolver::registers(ResolvedScenario& r) {
 
 // A recorded file that is not there: the loader's error, with the command
 // that makes the file when the scenario names one (`made_by`).
+// The command is written to run in the scenario's folder, as the scenario's own
+// paths are read from there; the hint says so, so it is right wherever it is typed.
 template <class Load>
 std::unique_ptr<model::DisturbanceSource> load_recorded(const std::filesystem::path& file,
+                                                        const std::string& folder,
                                                         const scenario::DisturbanceBinding& b,
                                                         Load load) {
   try {
@@ -178,7 +181,9 @@ std::unique_ptr<model::DisturbanceSource> load_recorded(const std::filesystem::p
   } catch (const Error& e) {
     std::error_code error;
     if (b.made_by.empty() || std::filesystem::exists(file, error)) throw;
-    throw Error(e.code(), std::string(e.what()) + "; make it with: " + b.made_by);
+    const bool here = folder.empty() || std::filesystem::path(folder).lexically_normal() == ".";
+    const std::string command = here ? b.made_by : "(cd " + folder + " && " + b.made_by + ")";
+    throw Error(e.code(), std::string(e.what()) + "; make it with: " + command);
   }
 }
 
@@ -223,13 +228,13 @@ std::unique_ptr<model::DisturbanceSource> Resolver::source(const scenario::Distu
       return std::make_unique<model::RandomSource>(r, h);
     }
     case SourceKind::float32_file:
-      return load_recorded(file, b, [&] { return model::load_float32_source(file, window, h); });
+      return load_recorded(file, spec_.folder, b, [&] { return model::load_float32_source(file, window, h); });
     case SourceKind::csv_column: {
       model::CsvColumn column = b.column;
       if (!b.column.empty() && b.column.find_first_not_of("0123456789") == std::string::npos) {
         column = static_cast<std::size_t>(std::stoul(b.column));
       }
-      return load_recorded(file, b, [&] {
+      return load_recorded(file, spec_.folder, b, [&] {
         return model::load_csv_source(file, column, {b.header, b.delimiter, b.decimal}, window, h);
       });
     }

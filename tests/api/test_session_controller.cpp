@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "cadmus/session.hpp"
@@ -80,6 +81,23 @@ TEST_F(SessionController, AControllerThatExitsMidRunEndsItInEveryClock) {
     EXPECT_LT(r.steps, 100000) << clock;
     EXPECT_EQ(r.controller_ending, "exited with 0") << clock;
   }
+}
+
+TEST_F(SessionController, AControllerPathWithASlashIsFoundFromTheScenariosFolder) {
+  // The scenario and its controller script in one folder, the run started from another.
+  const fs::path folder = fs::path(testing::TempDir()) / "controller_path";
+  fs::create_directories(folder / "bin");
+  fs::copy_file(spindle / "spindle_ode.yaml", folder / "spindle_ode.yaml", fs::copy_options::overwrite_existing);
+  { std::ofstream(folder / "bin" / "ctl.sh") << "#!/bin/sh\nexit 7\n"; }
+  fs::permissions(folder / "bin" / "ctl.sh", fs::perms::owner_all);
+  cadmus::SessionOptions o;
+  o.record = "";
+  auto s = Session::open_text(udp_scenario("{mode: realtime}", "duration: 30\ncontroller: {command: [bin/ctl.sh]}\n"),
+                              folder, std::move(o));
+  s.start();
+  s.run();
+  const auto r = s.finish();
+  EXPECT_EQ(r.reason, "controller exited with 7") << "found from the scenario's folder, not the current one";
 }
 
 }  // namespace

@@ -17,5 +17,11 @@ out=$(cd "$folder" && "$cadmus" run no_such_scenario.yaml --check 2>&1) && {
   echo "FAIL: a missing scenario was accepted"; failures=$((failures + 1)); }
 grep -qF "no_such_scenario.yaml: no such file" <<<"$out" || {
   echo "FAIL: missing scenario"; echo "  got: $out"; failures=$((failures + 1)); }
+# The command that makes a missing file runs in the scenario's folder, and the
+# hint says so when typed from another one, so that it is right from there too.
+out=$(cd "$folder/.." && "$cadmus" run "$(basename "$folder")/cnc_missing_forces.yaml" --check 2>&1)
+grep -qF "make it with: (cd $(basename "$folder") && cadmus cutting-forces" <<<"$out" &&
+  grep -qF " && cadmus cutting-forces --load heavy --name absent --out-dir forces)" <<<"$out" || {
+  echo "FAIL: the made_by hint from another folder"; echo "  got: $out"; failures=$((failures + 1)); }
 ((failures == 0)) && echo "bad scenarios: ok"
 exit $((failures > 0))
