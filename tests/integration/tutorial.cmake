@@ -1,0 +1,6 @@
+# docs/tutorial.md run word for word: its files written, its commands typed in one
+# shell under a fresh HOME, their output compared with the page's.
+add_test(NAME tutorial
+  COMMAND ${CADMUS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/integration/tutorial.py
+          ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
+set_tests_properties(tutorial PROPERTIES LABELS integration)
