@@ -5,6 +5,7 @@
 #include <arpa/inet.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -57,7 +58,9 @@ UdpLink::UdpLink(const UdpSettings& settings, RegisterMap& registers, bool locks
     : registers_(registers), lockstep_(lockstep) {
   const sockaddr_in wanted = address_of(settings);
   require_lockstep_trigger(registers, lockstep, "UDP " + endpoint(settings));
-  UniqueFd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0));
+  // Blocking, so that a wait is the receive itself (its timeout SO_RCVTIMEO): one system
+  // call per datagram; a look without waiting asks MSG_DONTWAIT.
+  UniqueFd fd(::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0));
   if (!fd.valid()) fail_bind("cannot create a UDP socket: " + std::string(std::strerror(errno)));
   bind_or_explain(fd.get(), wanted, settings);
   sockaddr_in bound{};
@@ -74,25 +77,37 @@ PollResult UdpLink::poll(std::chrono::nanoseconds timeout) noexcept {
   const auto until = deadline_after(timeout);
   int past_deadline = 0;
   for (;;) {
+    // The wait is the receive: blocking up to the time left, or a look when none is.
+    const auto left = until - LinkClock::now();
+    const bool wait = left > LinkClock::duration::zero();
+    if (wait) set_receive_timeout(left);
     sockaddr_in peer{};
     socklen_t peer_length = sizeof peer;
     // MSG_TRUNC makes the call return the datagram's real length even when it is longer
     // than the buffer, so an oversized datagram is recognised by its length.
-    const ssize_t n = ::recvfrom(fd_.get(), rx_.data(), rx_.size(), MSG_TRUNC | MSG_DONTWAIT,
+    const ssize_t n = ::recvfrom(fd_.get(), rx_.data(), rx_.size(), MSG_TRUNC | (wait ? 0 : MSG_DONTWAIT),
                                  reinterpret_cast<sockaddr*>(&peer), &peer_length);
     if (n >= 0) {
       const auto length = static_cast<std::size_t>(n);
       if (handle(std::min(length, rx_.size()), length, peer)) return PollResult::step_requested;
-      if (LinkClock::now() >= until && ++past_deadline > max_datagrams_past_deadline)
-        return PollResult::idle;
+      if (!wait && ++past_deadline > max_datagrams_past_deadline) return PollResult::idle;
       continue;
     }
     if (errno == EINTR) continue;
+    // EAGAIN: nothing came within the timeout (rounded up to whole milliseconds, so the
+    // deadline has passed). A pending socket error is consumed by this call: no spin.
     if (errno != EAGAIN && errno != EWOULDBLOCK) ++counters_.receive_errors;
-    if (LinkClock::now() >= until) return PollResult::idle;
-    // A pending socket error is consumed by the next recvfrom, so this cannot spin.
-    (void)wait_for(fd_.get(), POLLIN, until);
+    if (!wait || LinkClock::now() >= until) return PollResult::idle;
   }
+}
+
+// SO_RCVTIMEO in whole milliseconds, rounded up, set only when it changes: the
+// executive waits in equal turns, so a lockstep cycle costs no setsockopt.
+void UdpLink::set_receive_timeout(LinkClock::duration left) noexcept {
+  const auto ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
+  if (ms == receive_timeout_ms_) return;
+  timeval tv{static_cast<time_t>(ms / 1000), static_cast<suseconds_t>(ms % 1000 * 1000)};
+  if (::setsockopt(fd_.get(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) == 0) receive_timeout_ms_ = ms;
 }
 
 void UdpLink::stepped(std::uint64_t step_index) noexcept {

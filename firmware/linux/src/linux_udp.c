@@ -1,14 +1,15 @@
 /* UDP HAL on Linux (see cadmus_fw/linux_udp.h): a connected datagram socket; the
- * receive timeout is a deadline on the monotonic clock. */
+ * receive timeout is a deadline on the monotonic clock, waited for by the receive
+ * itself (SO_RCVTIMEO) rather than a poll before it. */
 #define _DEFAULT_SOURCE /* getaddrinfo, clock_gettime */
 
 #include "cadmus_fw/linux_udp.h"
 
 #include <errno.h>
 #include <netdb.h>
-#include <poll.h>
 #include <string.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -42,6 +43,7 @@ int cadmus_linux_udp_open(cadmus_linux_udp* sock, const char* host, uint16_t por
   }
   freeaddrinfo(found);
   sock->fd = fd;
+  sock->timeout_ms = -1;
   return 0;
 }
 
@@ -70,26 +72,32 @@ static int64_t now_ms(void) {
   return (int64_t)t.tv_sec * 1000 + t.tv_nsec / 1000000;
 }
 
+/* The receive's own timeout, in milliseconds, set only when it changes: a controller
+ * waiting the same time every cycle then costs one system call per reply. */
+static int set_timeout(cadmus_linux_udp* sock, int64_t ms) {
+  struct timeval tv;
+  if (ms == sock->timeout_ms) return 0;
+  tv.tv_sec = (time_t)(ms / 1000);
+  tv.tv_usec = (suseconds_t)(ms % 1000 * 1000);
+  if (setsockopt(sock->fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) return -1;
+  sock->timeout_ms = ms;
+  return 0;
+}
+
 static int udp_recv(void* ctx, uint8_t* buf, size_t cap, uint32_t timeout_ms) {
-  const cadmus_linux_udp* sock = (const cadmus_linux_udp*)ctx;
+  cadmus_linux_udp* sock = (cadmus_linux_udp*)ctx;
   const int64_t deadline = now_ms() + timeout_ms;
   for (;;) {
-    int64_t left = deadline - now_ms();
-    struct pollfd p;
+    const int64_t left = deadline - now_ms();
     ssize_t n;
-    if (left < 0) left = 0;
-    p.fd = sock->fd;
-    p.events = POLLIN;
-    p.revents = 0;
-    if (poll(&p, 1, (int)(left > 2147483647 ? 2147483647 : left)) < 0) {
-      if (errno == EINTR) continue;
-      return CADMUS_E_IO;
-    }
-    if (p.revents == 0) return CADMUS_E_TIMEOUT;
-    n = recv(sock->fd, buf, cap, MSG_DONTWAIT);
+    /* Waiting is the receive itself (blocking, with SO_RCVTIMEO); with no time left, a look. */
+    if (left > 0 && set_timeout(sock, left) != 0) return CADMUS_E_IO;
+    n = recv(sock->fd, buf, cap, left > 0 ? 0 : MSG_DONTWAIT);
     if (n >= 0) return (int)n;
-    if (errno != EINTR && errno != EAGAIN && errno != ECONNREFUSED) return CADMUS_E_IO;
-    if (left == 0) return CADMUS_E_TIMEOUT;
+    /* EAGAIN: the timeout passed. ECONNREFUSED: an ICMP error from an earlier send,
+     * consumed by this call, so the next one waits. */
+    if (errno != EINTR && errno != EAGAIN && errno != EWOULDBLOCK && errno != ECONNREFUSED) return CADMUS_E_IO;
+    if (left <= 0) return CADMUS_E_TIMEOUT;
   }
 }
 

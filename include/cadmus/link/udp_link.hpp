@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "cadmus/link/fd_wait.hpp"
 #include "cadmus/link/link.hpp"
 #include "cadmus/link/register_map.hpp"
 #include "cadmus/link/udp_frame.hpp"
@@ -60,12 +61,14 @@ class UdpLink final : public Link {
   Answered* find_entry(const sockaddr_in& peer) noexcept;
   void send(const Answered& entry) noexcept;
   void answer_held() noexcept;
+  void set_receive_timeout(LinkClock::duration left) noexcept;
 
   UniqueFd fd_;
   std::uint16_t port_ = 0;
   std::string description_;
   RegisterMap& registers_;
   bool lockstep_;
+  std::int64_t receive_timeout_ms_ = -1;  // SO_RCVTIMEO as last set; -1: never
   // Large enough that any datagram longer than a request is seen as too long, not cut.
   std::array<std::uint8_t, 2048> rx_{};
   // The request that triggered the step, answered in stepped().

@@ -67,7 +67,7 @@ class UdpLoopback : public ::testing::Test {
     req.reads[1] = 2;
     return req;
   }
-  cadmus_linux_udp sock{-1};
+  cadmus_linux_udp sock{-1, -1};
   cadmus_udp_client client{};
   cadmus_udp_reply reply{};
 };
@@ -118,7 +118,7 @@ TEST_F(UdpLoopback, ClosedPortTimesOutRatherThanFailing) {
 }
 
 TEST(UdpLoopbackOpen, UnknownHostFails) {
-  cadmus_linux_udp sock{-1};
+  cadmus_linux_udp sock{-1, -1};
   EXPECT_EQ(cadmus_linux_udp_open(&sock, "no-such-host.invalid", 5000), -1);
   EXPECT_EQ(sock.fd, -1);
 }

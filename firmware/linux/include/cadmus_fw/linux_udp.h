@@ -12,7 +12,8 @@ extern "C" {
 #endif
 
 typedef struct cadmus_linux_udp {
-  int fd; /* -1 when closed */
+  int fd;             /* -1 when closed */
+  int64_t timeout_ms; /* the socket's receive timeout as last set; -1: not yet */
 } cadmus_linux_udp;
 
 /* Resolves host (a name or an IPv4 address) and connects a UDP socket to host:port, so
