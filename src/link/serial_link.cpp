@@ -206,21 +206,25 @@ PollResult SerialLink::poll(std::chrono::nanoseconds timeout) noexcept {
   const auto until = deadline_after(timeout);
   int reads_past_deadline = 0;
   for (;;) {
-    flush_output();
     if (process_buffered()) {
       flush_output();
       return PollResult::step_requested;
     }
-    const Input got = read_input();
+    flush_output();  // an answer goes out at once, not after a wait for room
     const auto now = LinkClock::now();
+    // A write is dropped only when the line is seen empty after its deadline: bytes that
+    // waited in the kernel while the executive was busy stepping still count as on time.
+    const bool overdue = server_.mid_write() && now >= partial_deadline_;
+    // After a read that left the kernel's buffer empty, wait rather than look again: the
+    // look would be a read that finds nothing, every cycle. Only a real look may find a
+    // write overdue, and a poll that may not wait must look.
+    const bool look = !line_drained_ || overdue || now >= until;
+    const Input got = look ? read_input() : Input::empty;
     if (got == Input::got_bytes) {
       if (now >= until && ++reads_past_deadline > max_reads_past_deadline) return PollResult::idle;
       continue;
     }
-    // A write is dropped only when the line is seen empty after its deadline: bytes that
-    // waited in the kernel while the executive was busy stepping still count as on time.
-    if (got == Input::empty && server_.mid_write() && now >= partial_deadline_)
-      server_.drop_partial_write();
+    if (got == Input::empty && overdue) server_.drop_partial_write();
     if (now >= until) return PollResult::idle;
     if (got == Input::hung_up) {
       // Waiting on the descriptor would return at once and spin; look again shortly, as
@@ -229,6 +233,7 @@ PollResult SerialLink::poll(std::chrono::nanoseconds timeout) noexcept {
       continue;
     }
     wait(now, until);
+    line_drained_ = false;  // woken by input (or the deadline): look
   }
 }
 
@@ -294,7 +299,9 @@ SerialLink::Input SerialLink::read_input() noexcept {
     in_begin_ = 0;
   }
   if (in_end_ == in_.size()) return Input::no_room;
-  const ssize_t n = ::read(fd_, in_.data() + in_end_, in_.size() - in_end_);
+  const std::size_t room = in_.size() - in_end_;
+  const ssize_t n = ::read(fd_, in_.data() + in_end_, room);
+  line_drained_ = n >= 0 && static_cast<std::size_t>(n) < room;  // less than asked: nothing left
   if (n > 0) {
     in_end_ += static_cast<std::size_t>(n);
     counters_.bytes_in += static_cast<std::uint64_t>(n);
@@ -302,6 +309,7 @@ SerialLink::Input SerialLink::read_input() noexcept {
     return Input::got_bytes;
   }
   if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR)) {
+    line_drained_ = errno != EINTR;
     hung_up_ = false;  // the line is up again, merely quiet
     return Input::empty;
   }

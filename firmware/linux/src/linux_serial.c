@@ -76,6 +76,7 @@ int cadmus_linux_serial_open(cadmus_linux_serial* port, const char* path, uint32
     return -1;
   }
   port->fd = fd;
+  port->rx_begin = port->rx_end = 0;
   return 0;
 }
 
@@ -107,22 +108,31 @@ static int serial_write(void* ctx, const uint8_t* buf, size_t n) {
   return 0;
 }
 
+/* A byte from what the last read brought, else one wait and one read of all that has
+ * arrived: a two-byte answer costs a poll and a read, not a poll and a read per byte.
+ * Protoc16 sends nothing unasked, so nothing read ahead belongs to a later request. */
 static int serial_getc(void* ctx, uint8_t* byte, uint32_t timeout_ms) {
-  const cadmus_linux_serial* port = (const cadmus_linux_serial*)ctx;
+  cadmus_linux_serial* port = (cadmus_linux_serial*)ctx;
   struct pollfd p;
   int ready;
   ssize_t n;
-  p.fd = port->fd;
-  p.events = POLLIN;
-  p.revents = 0;
-  do {
-    ready = poll(&p, 1, timeout_ms > 2147483647u ? 2147483647 : (int)timeout_ms);
-  } while (ready < 0 && errno == EINTR);
-  if (ready == 0) return CADMUS_E_TIMEOUT;
-  if (ready < 0) return CADMUS_E_IO;
-  if ((p.revents & POLLIN) == 0) return CADMUS_E_IO; /* hang-up or error, nothing to read */
-  n = read(port->fd, byte, 1);
-  return n == 1 ? 0 : CADMUS_E_IO;
+  if (port->rx_begin == port->rx_end) {
+    p.fd = port->fd;
+    p.events = POLLIN;
+    p.revents = 0;
+    do {
+      ready = poll(&p, 1, timeout_ms > 2147483647u ? 2147483647 : (int)timeout_ms);
+    } while (ready < 0 && errno == EINTR);
+    if (ready == 0) return CADMUS_E_TIMEOUT;
+    if (ready < 0) return CADMUS_E_IO;
+    if ((p.revents & POLLIN) == 0) return CADMUS_E_IO; /* hang-up or error, nothing to read */
+    n = read(port->fd, port->rx, sizeof port->rx);
+    if (n <= 0) return CADMUS_E_IO;
+    port->rx_begin = 0;
+    port->rx_end = (uint8_t)n;
+  }
+  *byte = port->rx[port->rx_begin++];
+  return 0;
 }
 
 cadmus_serial_hal cadmus_linux_serial_hal(cadmus_linux_serial* port) {

@@ -85,6 +85,7 @@ class SerialLink final : public Link {
   bool step_pending_ = false;
   bool finished_ = false;
   bool hung_up_ = false;
+  bool line_drained_ = false;  // the last read left nothing in the kernel's buffer
   Counters counters_;
 };
 

@@ -51,7 +51,7 @@ class Protoc16Pty : public ::testing::Test {
   }
   void TearDown() override { cadmus_linux_serial_close(&port); }
   fwtest::PtyPair pty{false};  // cooked: the HAL must make it raw
-  cadmus_linux_serial port{-1};
+  cadmus_linux_serial port{-1, {}, 0, 0};
   cadmus_p16 link{};
 };
 
@@ -105,7 +105,7 @@ TEST_F(Protoc16Pty, SilentSimulatorTimesOut) {
 }
 
 TEST_F(Protoc16Pty, ParityAndStopBitOptionsAreAccepted) {
-  cadmus_linux_serial other{-1};
+  cadmus_linux_serial other{-1, {}, 0, 0};
   ASSERT_EQ(cadmus_linux_serial_open(&other, pty.slave_path().c_str(), 9600, 'e', 2), 0)
       << std::strerror(errno);
   cadmus_linux_serial_close(&other);
@@ -114,7 +114,7 @@ TEST_F(Protoc16Pty, ParityAndStopBitOptionsAreAccepted) {
 
 TEST(Protoc16PtyOpen, BadArgumentsAndMissingDevicesFailWithErrno) {
   fwtest::PtyPair pty;
-  cadmus_linux_serial port{-1};
+  cadmus_linux_serial port{-1, {}, 0, 0};
   EXPECT_EQ(cadmus_linux_serial_open(&port, pty.slave_path().c_str(), 12345, 'n', 1), -1);
   EXPECT_EQ(errno, EINVAL) << "12345 is not a termios baud rate";
   EXPECT_EQ(cadmus_linux_serial_open(&port, pty.slave_path().c_str(), 9600, 'x', 1), -1);

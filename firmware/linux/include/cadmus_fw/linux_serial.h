@@ -13,6 +13,8 @@ extern "C" {
 
 typedef struct cadmus_linux_serial {
   int fd; /* -1 when closed */
+  uint8_t rx[32];          /* bytes read ahead of getc, rx[rx_begin..rx_end) */
+  uint8_t rx_begin, rx_end;
 } cadmus_linux_serial;
 
 /* Opens path raw (no echo, no line editing, no flow control) at baud with parity 'n',
