@@ -27,6 +27,13 @@ add_custom_target(bench
 # the real executive, links and spindle plant (the session library), a controller thread on the
 # firmware library and its Linux HAL (cadmus_fw_linux). A plain timed loop, no framework.
 find_package(Threads REQUIRED)
+# The executive's own step on a plant that computes nothing, beside that plant's step alone.
+add_executable(cadmus_bench_executive bench_executive.cpp)
+target_include_directories(cadmus_bench_executive PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(cadmus_bench_executive PRIVATE benchmark::benchmark cadmus_all cadmus_warnings)
+target_compile_definitions(cadmus_bench_executive PRIVATE CADMUS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CADMUS_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
 add_executable(cadmus_bench_links bench_links.cpp link_lockstep.cpp link_raw_pingpong.cpp)
 target_include_directories(cadmus_bench_links PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cadmus_bench_links PRIVATE cadmus_all cadmus_fw_linux Threads::Threads cadmus_warnings)
