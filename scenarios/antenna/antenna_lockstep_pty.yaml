@@ -34,6 +34,7 @@ score:
 monitor:                           # served with --monitor (make run); the page's first plots
   enabled: false
   linger: 15                       # the page shows the score for 15 s after the set
+  view: antenna                    # the 3D view: the dish following the satellite
   plots: [[signal], [error_az, error_el], [motor_torque_az, motor_torque_el, wind_torque_az]]
 controller:
   command: [cadmus_antenna_controller, --serial, "{device}", --period, "0.005"]

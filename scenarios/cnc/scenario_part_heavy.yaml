@@ -64,6 +64,7 @@ score:              # table (cart) and motor position errors over the whole run
 
 monitor:                           # served with --monitor; the page's first plots
   enabled: false
+  view: cnc                        # the 3D view: the machine and its tool path
   plots: [[x_ref, pos_x, y_ref, pos_y], [error_x, error_y, error_z], [torque_x, torque_y, torque_z]]
 controller:
   command: [cadmus_cnc_axis_controller, --serial, "{device}"]

@@ -38,7 +38,8 @@ std::string json_text(const nlohmann::json& value) {
 std::string layout_json(const run::RecordLayout& layout,
                         const std::vector<plant::VariableInfo>& variables,
                         const std::vector<SensorRegister>& sensors, double stream_rate_hz,
-                        const std::vector<std::vector<std::string>>& default_plots) {
+                        const std::vector<std::vector<std::string>>& default_plots,
+                        const std::string& view) {
   json columns = json::array();
   for (const auto& c : layout.columns) {
     columns.push_back({{"name", c.name},
@@ -69,7 +70,8 @@ std::string layout_json(const run::RecordLayout& layout,
               {"sensors", std::move(regs)},
               {"events", layout.scenario_events},
               {"stream_rate_hz", stream_rate_hz},
-              {"default_plots", default_plots}}
+              {"default_plots", default_plots},
+              {"view", view}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 

@@ -23,7 +23,8 @@ std::string json_text(const nlohmann::json& value);
 std::string layout_json(const run::RecordLayout& layout,
                         const std::vector<plant::VariableInfo>& variables,
                         const std::vector<SensorRegister>& sensors, double stream_rate_hz,
-                        const std::vector<std::vector<std::string>>& default_plots = {});
+                        const std::vector<std::vector<std::string>>& default_plots = {},
+                        const std::string& view = "none");
 
 // What the monitor itself counts, shown beside the run's status.
 struct MonitorCounters {

@@ -1,4 +1,4 @@
-// `monitor:` true, or {enabled, bind, port, token, rate, start_paused, linger, plots}.
+// `monitor:` true, or {enabled, bind, port, token, rate, start_paused, linger, plots, view}.
 #include "section_readers.hpp"
 
 namespace cadmus::scenario {
@@ -51,6 +51,9 @@ void read_monitor(SectionReader& r, const YAML::Node& n, MonitorSpec& m) {
   m.enabled = true;
   server(r, n, m);
   if (const auto p = n["plots"]) plots(r, p, m);
+  if (const auto v = n["view"]) {
+    r.choose<std::string>(v, "monitor view", {{"antenna", "antenna"}, {"cnc", "cnc"}, {"none", "none"}}, m.view);
+  }
 }
 
 }  // namespace cadmus::scenario

@@ -166,6 +166,7 @@ struct MonitorSpec {
   // What the page plots when it opens (until the user chooses): one list of
   // variables per plot.
   std::vector<std::vector<VariableRef>> plots;
+  std::string view = "none";  // the page's 3D view: antenna, cnc or none, never guessed
 };
 
 // The plant's solver as the scenario runs it: another sampling period (and

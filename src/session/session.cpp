@@ -67,6 +67,7 @@ void Session::Impl::open_monitor() {
   mo.stream_rate_hz = spec.monitor.rate_hz;
   mo.web_root = CADMUS_WEB_ROOT;
   mo.default_plots = first_plots;
+  mo.view = spec.monitor.view;
   for (const auto& b : spec.link.registers) {
     if (b.spec.direction == link::Direction::sensor) {
       mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});

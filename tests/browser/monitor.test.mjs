@@ -114,7 +114,9 @@ test('the monitor plots a running plant, and the plant answers the UI', { timeou
   assert.equal(await page.inputValue('tr[data-column="omega"] select'), '1');
   assert.equal(await page.locator('#plots .plot').count(), 2);
 
-  // The CNC view names the axes this plant does not have, and draws anyway.
+  // The page opens on the view the run names (the fixture names the antenna's); the
+  // CNC view, chosen by hand, names the axes this plant does not have, and draws anyway.
+  assert.equal(await page.inputValue('#view3d-kind'), 'antenna');
   await page.selectOption('#view3d-kind', 'cnc');
   await page.waitForFunction(() => document.querySelector('#view3d-missing').textContent.includes('pos_x'), null,
     { timeout: 5_000 });

@@ -180,6 +180,7 @@ int main(int argc, char** argv) {
     cadmus::run::CommandQueue commands;
     cadmus::monitor::MonitorOptions options;
     options.web_root = argv[3];
+    options.view = "antenna";  // a view named, so the page's 3D code runs beside this spindle
     cadmus::monitor::MonitorServer monitor(options, columns.layout, plant.variables(), commands,
                                            live);
     std::printf("monitor: %s\n", monitor.url().c_str());

@@ -24,8 +24,9 @@ if ok:
     with urllib.request.urlopen(url + "api/layout", timeout=10) as r:
         layout = json.load(r)
     names = [c["name"] for c in layout["columns"]]
-    print("columns:", names, "default plots:", layout["default_plots"])
-    ok = "omega" in names and "theta" in names and layout["default_plots"] == [["omega"]]
+    print("columns:", names, "default plots:", layout["default_plots"], "view:", layout["view"])
+    # The spindle has a theta, but its scenario names no 3D view: none is guessed.
+    ok = "omega" in names and "theta" in names and layout["default_plots"] == [["omega"]] and layout["view"] == "none"
 rest = p.communicate(timeout=60)[0]
 ok = ok and p.returncode == 0 and "run finished" in rest
 print("monitor without a recording:", "ok" if ok else "FAILED\n" + rest)

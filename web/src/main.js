@@ -83,14 +83,21 @@ async function start() {
   const timing = new TimingPanel($('timing-table').tBodies[0], $('hist-compute'), $('hist-latency'));
   const score = new ScorePanel($('score-panel'), $('score-table').tBodies[0]);
   const events = new EventList($('event-list'));
-  new View3D(
-    { panel: $('view3d-panel'), view: $('view3d'), kind: $('view3d-kind'), bindings: $('view3d-bindings'), missing: $('view3d-missing') },
-    [antenna, cnc],
-    columns,
-    settings,
-    save,
-    latestOf,
-  );
+  // The scenario names the 3D view (monitor.view); none is named: no 3D panel at all.
+  const views = [antenna, cnc];
+  if (views.some((v) => v.name === layout.view)) {
+    new View3D(
+      { panel: $('view3d-panel'), view: $('view3d'), kind: $('view3d-kind'), bindings: $('view3d-bindings'), missing: $('view3d-missing') },
+      views,
+      columns,
+      settings,
+      save,
+      latestOf,
+      layout.view,
+    );
+  } else {
+    $('view3d-panel').hidden = true;
+  }
 
   let lastStatus = null;
   let connected = false;

@@ -33,6 +33,8 @@ struct MonitorOptions {
   std::vector<SensorRegister> sensors;  // fault targets; empty: any register id is passed on
   // The page's first plots (record column names, one list per plot); empty: its own choice.
   std::vector<std::vector<std::string>> default_plots;
+  // The page's 3D view, as the scenario names it: "antenna", "cnc" or "none" (no panel).
+  std::string view = "none";
 };
 
 // Runs its own thread from construction to stop(). The layout and variables are copied;

@@ -14,8 +14,9 @@ export function radians(value, unit) {
 export class View3D {
   // definitions: [{ name, label, bindings: [{ key, variable, label }], create(THREE, scene) }];
   // settings.view3d: { kind, bindings: { [kind]: { [key]: name } } }; columns: the layout's.
-  constructor(elements, definitions, columns, settings, onChange, latestOf) {
-    Object.assign(this, { elements, definitions, columns, settings, onChange, latestOf });
+  // named: the view the scenario names, which the page opens on (the user may switch).
+  constructor(elements, definitions, columns, settings, onChange, latestOf, named) {
+    Object.assign(this, { elements, definitions, columns, settings, onChange, latestOf, named });
     this.active = null;
     try {
       this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -32,7 +33,7 @@ export class View3D {
       new ResizeObserver(() => this.resize()).observe(elements.view);
     }
     elements.kind.replaceChildren(...definitions.map((d) => new Option(d.label, d.name)));
-    elements.kind.value = this.initialKind();
+    elements.kind.value = named;
     elements.kind.addEventListener('change', () => {
       settings.view3d.kind = elements.kind.value;
       onChange();
@@ -44,16 +45,6 @@ export class View3D {
       requestAnimationFrame(frame);
     };
     requestAnimationFrame(frame);
-  }
-
-  // The view chosen last time if this run has any of its values, else the view
-  // with the most of its values in this run: the CNC run opens on the machine,
-  // the antenna run on the dish.
-  initialKind() {
-    const present = (d) => d.bindings.filter((b) => this.columns.some((c) => c.name === b.variable)).length;
-    const saved = this.definitions.find((d) => d.name === this.settings.view3d.kind);
-    if (saved && present(saved) > 0) return saved.name;
-    return this.definitions.reduce((best, d) => (present(d) > present(best) ? d : best)).name;
   }
 
   bindingsOf(name) {
