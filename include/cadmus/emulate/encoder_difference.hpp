@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "cadmus/emulate/encoder_channel.hpp"
 #include "cadmus/emulate/encoder_emulator.hpp"
 #include "cadmus/emulate/quadrature_decoder.hpp"
 
@@ -18,7 +19,7 @@ namespace cadmus::emulate {
 // at the least: up to 32767 edges a period reach the counter, any more are
 // carried into the next period (never lost). Only the edge order matters here;
 // their timing inside the period is not observed.
-class EncoderDifference {
+class EncoderDifference final : public EncoderChannel {
  public:
   // Throws cadmus::Error(invalid_argument) for pulses per revolution outside
   // 1..2^31 (the encoder emulator's rule).
@@ -28,7 +29,7 @@ class EncoderDifference {
   // decoder, and the result is the counter's change since the previous call. The
   // first call only sets where the shaft starts and gives 0. A non-finite angle
   // gives nullopt and changes nothing.
-  [[nodiscard]] std::optional<std::int32_t> period(double angle_rad) noexcept;
+  [[nodiscard]] std::optional<std::int32_t> period(double angle_rad) noexcept override;
 
   // The decoder's 16-bit counter, as the controller's hardware would hold it.
   [[nodiscard]] std::uint16_t counter() const noexcept {

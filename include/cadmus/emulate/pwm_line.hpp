@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "cadmus/emulate/pwm_channel.hpp"
 #include "cadmus/emulate/pwm_generator.hpp"
 #include "cadmus/emulate/pwm_receiver.hpp"
 
@@ -17,7 +18,7 @@ namespace cadmus::emulate {
 // period k, as a receiver that is not in step with the sender sees it. The
 // result is the 10-bit value nearest to the latched high time / P, so a period
 // of fewer than 1023 ticks loses resolution, exactly as the hardware would.
-class PwmLine {
+class PwmLine final : public PwmChannel {
  public:
   // Throws cadmus::Error(invalid_argument) for a period that is not positive or a
   // phase outside 0 .. period - 1, naming the value.
@@ -25,7 +26,7 @@ class PwmLine {
 
   // Sends one period carrying `value` (above 1023 is 100 %) and returns what the
   // receiver holds at the period's end.
-  [[nodiscard]] std::uint16_t transmit(std::uint16_t value) noexcept;
+  [[nodiscard]] std::uint16_t transmit(std::uint16_t value) noexcept override;
 
   [[nodiscard]] std::int64_t period_ticks() const noexcept { return generator_.period_ticks(); }
   [[nodiscard]] std::int64_t periods_sent() const noexcept { return periods_; }
