@@ -77,9 +77,31 @@ target_compile_definitions(cadmus_plantdef PRIVATE CADMUS_INCLUDE_DIR="${PROJECT
 sources_of(emulate_sources emulate/*.cpp)
 cadmus_layer(emulate SOURCES ${emulate_sources} PUBLIC_HEADERS emulate DEPENDS core)
 
+# verilated: the FPGA cores (hw/rtl) as Verilator models behind emulate's line
+# interfaces, for a scenario's `emulator: {verilated: ...}` (hw/README.md). Without
+# Verilator, or with CADMUS_BUILD_HW off, the layer has none and refuses every request.
+set(CADMUS_HW_PWM_PERIODS 50000 12000 CACHE STRING
+  "PWM periods in clock ticks (a list) the Verilated pwm_receiver is built for")
+if(CADMUS_BUILD_HW)
+  find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator QUIET)
+endif()
+if(CADMUS_BUILD_HW AND verilator_FOUND)
+  include(verilated/models.cmake)  # cadmus_verilated_models and verilated/pwm_models.cpp
+  cadmus_layer(verilated SOURCES verilated/cores.cpp verilated/verilated_encoder.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/verilated/pwm_models.cpp
+    PUBLIC_HEADERS verilated DEPENDS emulate LIBS fmt::fmt cadmus_verilated_models)
+  target_include_directories(cadmus_verilated PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/verilated)
+  target_compile_definitions(cadmus_verilated PRIVATE
+    CADMUS_CORE_ENCODER_TICKS=${CADMUS_CORE_ENCODER_TICKS}
+    CADMUS_CORE_ENCODER_POS_WIDTH=${CADMUS_CORE_ENCODER_POS_WIDTH})
+else()
+  cadmus_layer(verilated SOURCES verilated/no_cores.cpp PUBLIC_HEADERS verilated DEPENDS emulate)
+endif()
+
 # link: register map, Protoc16 over a serial line, UDP framing.
 sources_of(link_sources link/*.cpp)
-cadmus_layer(link SOURCES ${link_sources} PUBLIC_HEADERS link DEPENDS emulate LIBS fmt::fmt PkgConfig::MODBUS)
+cadmus_layer(link SOURCES ${link_sources} PUBLIC_HEADERS link DEPENDS emulate verilated
+  LIBS fmt::fmt PkgConfig::MODBUS)
 
 # record: the record sink interface, the binary log, its exports.
 sources_of(record_sources record/*.cpp)
