@@ -4,8 +4,11 @@
 #include <bit>
 #include <cmath>
 
+#include "cadmus/emulate/encoder_difference.hpp"
+#include "cadmus/emulate/pwm_line.hpp"
 #include "cadmus/error.hpp"
 #include "cadmus/link/register_encoding.hpp"
+#include "cadmus/verilated/cores.hpp"
 
 namespace cadmus::link {
 namespace {
@@ -73,6 +76,32 @@ void check_pwm(const RegisterSpec& s) {
     reject(s, "an encoder is a sensor, not a command");
 }
 
+// A Verilated core replaces a part the register has, and only in a build that has it.
+void check_cores(const RegisterSpec& s) {
+  if (s.verilated_pwm_receiver && s.encoding != Encoding::pwm)
+    reject(s, "the Verilated pwm_receiver core needs the pwm encoding");
+  if (s.verilated_encoder && (s.encoding != Encoding::pwm || s.encoder_pulses_per_rev <= 0))
+    reject(s, "the Verilated encoder core needs a pwm sensor with an encoder");
+  if (s.verilated_pwm_receiver) {
+    const std::string why = verilated::unavailable(verilated::Core::pwm_receiver, s.pwm_period_ticks);
+    if (!why.empty()) reject(s, why);
+  }
+  if (s.verilated_encoder) {
+    const std::string why = verilated::unavailable(verilated::Core::encoder, 0);
+    if (!why.empty()) reject(s, why);
+  }
+}
+
+std::unique_ptr<emulate::PwmChannel> make_pwm_line(const RegisterSpec& s) {
+  if (s.verilated_pwm_receiver) return verilated::pwm_line(s.pwm_period_ticks, s.pwm_phase_ticks);
+  return std::make_unique<emulate::PwmLine>(s.pwm_period_ticks, s.pwm_phase_ticks);
+}
+
+std::unique_ptr<emulate::EncoderChannel> make_encoder(const RegisterSpec& s) {
+  if (s.verilated_encoder) return verilated::encoder(s.encoder_pulses_per_rev);
+  return std::make_unique<emulate::EncoderDifference>(s.encoder_pulses_per_rev);
+}
+
 }  // namespace
 
 RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(specs)) {
@@ -88,6 +117,7 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
     check_kind(s);
     check_numbers(s);
     check_pwm(s);
+    check_cores(s);
     const int n = width(s.encoding);
     if (!valid_id(s.id + n - 1))
       reject(s, "a float32 needs registers " + std::to_string(s.id) + " and " +
@@ -107,8 +137,8 @@ RegisterMap::RegisterMap(std::vector<RegisterSpec> specs) : specs_(std::move(spe
     if (s.direction == Direction::command) refresh_command(s);
     if (s.encoding == Encoding::pwm) {
       const auto i = static_cast<std::size_t>(s.id);
-      pwm_lines_[i].emplace(s.pwm_period_ticks, s.pwm_phase_ticks);
-      if (s.encoder_pulses_per_rev > 0) encoders_[i].emplace(s.encoder_pulses_per_rev);
+      pwm_lines_[i] = make_pwm_line(s);
+      if (s.encoder_pulses_per_rev > 0) encoders_[i] = make_encoder(s);
     }
   }
   std::vector<std::uint16_t> commands;
@@ -179,7 +209,7 @@ void RegisterMap::set_sensor(int id, double value) noexcept {
     ++counters_.misdirected_sets;
     return;
   }
-  auto& encoder = encoders_[static_cast<std::size_t>(id)];
+  const auto& encoder = encoders_[static_cast<std::size_t>(id)];
   if (encoder) {
     // The value is the shaft angle; the register carries its counts over the period.
     const auto counts = encoder->period(value);

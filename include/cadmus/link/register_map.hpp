@@ -3,15 +3,16 @@
 #pragma once
 
 #include <array>
-#include <optional>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "cadmus/emulate/encoder_difference.hpp"
+#include "cadmus/emulate/encoder_channel.hpp"
 #include "cadmus/emulate/input_signaller.hpp"
-#include "cadmus/emulate/pwm_line.hpp"
+#include "cadmus/emulate/pwm_channel.hpp"
 
 namespace cadmus::link {
 
@@ -41,6 +42,10 @@ struct RegisterSpec {
   // pwm sensors only, > 0: the value set is a shaft angle [rad] and the register carries
   // the counts an encoder of this many lines gives per period (emulate::EncoderDifference).
   std::int64_t encoder_pulses_per_rev = 0;
+  // pwm only: run the line's receiver, and a sensor's encoder, through the FPGA core
+  // Verilated from hw/rtl instead of the C++ class (cadmus/verilated/cores.hpp).
+  bool verilated_pwm_receiver = false;
+  bool verilated_encoder = false;
 };
 
 // Raw register values and their meaning. Single-threaded: the link and the executive share one
@@ -65,7 +70,8 @@ class RegisterMap {
   // is zero or not finite, an offset that is not finite, or an offset or scale on an encoding
   // that takes none (offset belongs to unsigned_offset and pwm; counter and float32 take
   // neither), a pwm register without a positive period or with a phase outside
-  // 0 .. period - 1, PWM or encoder settings on another encoding, or an encoder on a command.
+  // 0 .. period - 1, PWM or encoder settings on another encoding, an encoder on a command,
+  // a Verilated core for a part the register does not have, or one this build lacks.
   explicit RegisterMap(std::vector<RegisterSpec> specs);
 
   // --- used by the protocols (the controller's side) ---
@@ -129,9 +135,10 @@ class RegisterMap {
   std::array<std::uint16_t, register_count> raw_{};
   std::array<double, register_count> command_value_{};  // by spec id: last finite decoded value
   std::uint32_t command_mask_ = 0;                      // bit id set: a command register
-  // By spec id, built with the map so that nothing allocates per step.
-  std::array<std::optional<emulate::PwmLine>, register_count> pwm_lines_{};
-  std::array<std::optional<emulate::EncoderDifference>, register_count> encoders_{};
+  // By spec id, built with the map so that nothing allocates per step: the C++
+  // emulators, or the Verilated cores where the spec asks for them.
+  std::array<std::unique_ptr<emulate::PwmChannel>, register_count> pwm_lines_{};
+  std::array<std::unique_ptr<emulate::EncoderChannel>, register_count> encoders_{};
   // The lockstep trigger: the input signaller of thesis section 6.3.3 over the command registers.
   std::optional<emulate::InputSignaller> signaller_;
   std::uint32_t ever_written_mask_ = 0;
