@@ -64,6 +64,7 @@ std::optional<RegisterBinding> binding(SectionReader& r, const YAML::Node& key, 
   kind(r, key, value, context, b.spec);
   carried(r, key, value, context, b);
   line(r, key, value, context, b);
+  if (const auto e = value["emulator"]) read_register_emulator(r, e, context, b.spec);
   b.spec.name = value["name"] ? value["name"].Scalar() : b.variable.text();
   return b;
 }

@@ -27,6 +27,9 @@ void read_registers(SectionReader& r, const YAML::Node& n, LinkSpec& l);
 void read_encoder(SectionReader& r, const YAML::Node& n, const std::string& context, RegisterBinding& b);
 void read_pwm_line(SectionReader& r, const YAML::Node& n, const std::string& context,
                    link::RegisterSpec& spec);
+// read_register_emulator.cpp: `emulator:`, C++ or the Verilated cores, once the rest is read.
+void read_register_emulator(SectionReader& r, const YAML::Node& n, const std::string& context,
+                            link::RegisterSpec& spec);
 // read_disturbances.cpp, with read_disturbance_source.cpp for one source's keys.
 void read_disturbances(SectionReader& r, const YAML::Node& n, std::vector<DisturbanceBinding>& out);
 void read_source(SectionReader& r, const YAML::Node& v, DisturbanceBinding& d);
