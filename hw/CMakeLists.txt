@@ -94,6 +94,11 @@ hw_testbench(NAME test_hw_protoc16_bridge SOURCE tests/test_protoc16_bridge.cpp
 hw_bad_parameter(hw_bridge_rejects_rate protoc16_bridge -GCLKS_PER_BIT=2
   "CLKS_PER_BIT must be in 4..65535")
 
+# The cores as a scenario's registers get them (src/verilated/) against the C++ classes.
+add_executable(test_hw_verilated_lines tests/test_verilated_lines.cpp)
+target_link_libraries(test_hw_verilated_lines PRIVATE cadmus_all cadmus_warnings GTest::gtest_main)
+gtest_discover_tests(test_hw_verilated_lines PROPERTIES LABELS hw DISCOVERY_TIMEOUT 30)
+
 # The same generator in the build: a change of the plant file or the discretiser
 # regenerates the constants, and Verilator's dependency list rebuilds the models.
 add_executable(hw_spindle_coefficients tools/spindle_coefficients.cpp)

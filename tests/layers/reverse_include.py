@@ -51,8 +51,20 @@ def compiles(source, include):
         return r.returncode == 0, r.stderr
 
 
+def compiled(*sources):
+    """The first of these sources the build compiles (a layer built one way or another)."""
+    for source in sources:
+        path = os.path.realpath(os.path.join(source_dir, source))
+        if any(os.path.realpath(c["file"]) == path for c in commands):
+            return source
+    sys.exit(f"FAIL: none of {sources} is in compile_commands.json")
+
+
+verilated_source = compiled("src/verilated/cores.cpp", "src/verilated/no_cores.cpp")
 failures = 0
 cases = [
+    (verilated_source, "cadmus/emulate/pwm_line.hpp", "cadmus/link/register_map.hpp"),
+    ("src/link/register_map.cpp", "cadmus/verilated/cores.hpp", "scenario/scenario_spec.hpp"),
     # (a source of the layer, a header it may include, one it must not)
     ("src/link/udp_link.cpp", "cadmus/emulate/encoder_emulator.hpp", "run/executive.hpp"),
     ("src/link/udp_link.cpp", "cadmus/link/register_map.hpp", "cadmus/session.hpp"),
