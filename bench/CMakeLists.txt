@@ -115,3 +115,11 @@ add_custom_target(bench_fmi
   DEPENDS cadmus_bench_fmi
   USES_TERMINAL
   COMMENT "Benchmarking an imported FMU's step against the native plant")
+
+# The spindle's two PWM registers on the C++ emulators and on the Verilated FPGA cores
+# (hw/README.md "In a scenario"), where the build has them:
+#   build/bench/cadmus_bench_verilated
+if(TARGET cadmus_verilated_models)
+  add_executable(cadmus_bench_verilated bench_verilated_lines.cpp)
+  target_link_libraries(cadmus_bench_verilated PRIVATE benchmark::benchmark cadmus_all cadmus_warnings)
+endif()

@@ -97,6 +97,7 @@ hw_bad_parameter(hw_bridge_rejects_rate protoc16_bridge -GCLKS_PER_BIT=2
 # The cores as a scenario's registers get them (src/verilated/) against the C++ classes.
 add_executable(test_hw_verilated_lines tests/test_verilated_lines.cpp)
 target_link_libraries(test_hw_verilated_lines PRIVATE cadmus_all cadmus_warnings GTest::gtest_main)
+target_include_directories(test_hw_verilated_lines PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 gtest_discover_tests(test_hw_verilated_lines PROPERTIES LABELS hw DISCOVERY_TIMEOUT 30)
 
 # The same generator in the build: a change of the plant file or the discretiser

@@ -20,6 +20,7 @@
 #include "cadmus/error.hpp"
 #include "cadmus/link/register_map.hpp"
 #include "cadmus/verilated/cores.hpp"
+#include "support/allocation_counter.hpp"
 
 namespace {
 
@@ -150,6 +151,19 @@ TEST(VerilatedCores, ARegisterMapOnTheCoresHoldsWhatOneOnTheCppClassesHolds) {
   EXPECT_EQ(cores.counters().saturated_sensors, cpp.counters().saturated_sensors);
   EXPECT_EQ(cores.counters().nonfinite_sensors, cpp.counters().nonfinite_sensors);
   EXPECT_GT(cpp.counters().saturated_sensors, 0u);  // big jumps clamp the 10-bit count
+}
+
+// The executive's step allocates nothing (docs/architecture.md); on the cores neither.
+TEST(VerilatedCores, ARegisterMapOnTheCoresAllocatesNothingPerStep) {
+  cadmus::link::RegisterMap map(spindle_registers(verilated::pwm_periods().front(), true));
+  const auto values = pwm_values(40, 9);
+  const auto angles = shaft_angles(4096, 40, 10);
+  const long before = cadmus::test::allocations.load();
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    (void)map.write_raw(0, values[k]);
+    map.set_sensor(1, angles[k]);
+  }
+  EXPECT_EQ(cadmus::test::allocations.load() - before, 0);
 }
 
 TEST(VerilatedCores, ARegisterMapRefusesACoreForAPartTheRegisterLacks) {
