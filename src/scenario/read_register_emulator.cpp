@@ -20,12 +20,13 @@ bool has_encoder(const link::RegisterSpec& s) {
 bool fits(SectionReader& r, const YAML::Node& n, Core core, const std::string& context,
           const link::RegisterSpec& spec) {
   if (core == Core::pwm_receiver && spec.encoding != Encoding::pwm) {
-    r.error(n, context + ": the pwm_receiver core runs the PWM line of a register with encoding pwm");
+    r.error(n, context + ", emulator: the pwm_receiver core runs a PWM line, and this register's "
+                         "encoding is not pwm");
     return false;
   }
   if (core == Core::encoder && !has_encoder(spec)) {
-    r.error(n, context + ": the encoder core runs the encoder of a pwm sensor, and this register has "
-                         "none (a counter register's encoder is a quantiser only, with no line)");
+    r.error(n, context + ", emulator: the encoder core runs a pwm sensor's encoder, and this register "
+                         "has none (a counter register's encoder is a quantiser, with no line to run)");
     return false;
   }
   return true;
@@ -36,7 +37,7 @@ void use(SectionReader& r, const YAML::Node& n, Core core, const std::string& co
   if (!fits(r, n, core, context, spec)) return;
   // Refused here rather than run on the C++ classes: the scenario asked for the chip's logic.
   const std::string why = verilated::unavailable(core, spec.pwm_period_ticks);
-  if (!why.empty()) return r.error(n, context + ": 'emulator: verilated' " + why);
+  if (!why.empty()) return r.error(n, context + ", emulator: verilated: " + why);
   (core == Core::encoder ? spec.verilated_encoder : spec.verilated_pwm_receiver) = true;
 }
 
@@ -44,15 +45,15 @@ void core(SectionReader& r, const YAML::Node& n, const std::string& context, lin
   std::optional<Core> picked;
   std::vector<std::pair<std::string, std::optional<Core>>> options;
   for (const auto& c : verilated::core_names) options.emplace_back(std::string(c.name), c.core);
-  r.choose(n, "core of " + context, options, picked);
+  r.choose(n, "core in the emulator of " + context, options, picked);
   if (picked) use(r, n, *picked, context, spec);
 }
 
 // `emulator: verilated`: every part the register has; there must be one.
 void all_parts(SectionReader& r, const YAML::Node& n, const std::string& context, link::RegisterSpec& spec) {
   if (spec.encoding != Encoding::pwm) {
-    return r.error(n, context + ": a Verilated core runs a pwm register's PWM line and a pwm sensor's "
-                                "encoder, and this register has neither");
+    return r.error(n, context + ", emulator: verilated: the cores run a pwm register's PWM line and "
+                                "a pwm sensor's encoder, and this register has neither");
   }
   use(r, n, Core::pwm_receiver, context, spec);
   if (has_encoder(spec)) use(r, n, Core::encoder, context, spec);
