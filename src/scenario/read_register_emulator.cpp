@@ -1,6 +1,9 @@
 // A register's `emulator:` what runs its emulated PWM line and encoder: the C++
 // classes (cpp, the default) or the FPGA cores Verilated from hw/rtl (verilated).
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "cadmus/verilated/cores.hpp"
 #include "section_readers.hpp"

@@ -55,6 +55,10 @@ std::string in_section(std::string_view section, const std::string& key, const s
   if (s == "pwm")
     return head + "link: {transport: udp}\nregisters: {0: {direction: sensor, encoding: pwm, variable: a, "
                   "pwm: {" + kv + "}}}\n";
+  if (s == "emulator")
+    return head + "link: {transport: udp}\nregisters: {0: {direction: sensor, encoding: pwm, variable: a, "
+                  "encoder: {pulses_per_rev: 1024}, pwm: {clock_hz: 50.0e6, frequency_hz: 1000}, "
+                  "emulator: {" + kv + "}}}\n";
   if (s == "disturbance") {
     if (key == "source") return head + "disturbances: {a: {" + kv + "}}\n";
     return head + "disturbances: {a: {source: " + std::string(variant) + ", " + kv + "}}\n";
