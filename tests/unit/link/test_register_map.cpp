@@ -3,6 +3,7 @@
 // map is refused before a run with a message naming the register.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +14,7 @@
 #include "cadmus/error.hpp"
 #include "cadmus/link/register_encoding.hpp"
 #include "cadmus/link/register_map.hpp"
+#include "cadmus/verilated/cores.hpp"
 
 namespace {
 
@@ -247,6 +249,27 @@ TEST(RegisterMap, RefusesBadMapsNamingTheRegister) {
                   "'e' (id 0): encoding 7 is not one of");
   expect_rejected({{0, "d", static_cast<Direction>(5), Encoding::counter, 0, 1}},
                   "'d' (id 0): direction 5 is neither command nor sensor");
+}
+
+// A Verilated core only where the register has the part and the build has the core;
+// never the C++ class in its place (cadmus/verilated/cores.hpp).
+TEST(RegisterMap, RefusesAVerilatedCoreTheRegisterOrTheBuildCannotRun) {
+  RegisterSpec counter = sensor(0, "count", Encoding::counter);
+  counter.verilated_encoder = true;
+  expect_rejected({counter}, "'count' (id 0): the Verilated encoder core needs a pwm sensor with an encoder");
+  RegisterSpec level = command(0, "level", Encoding::unsigned_offset);
+  level.verilated_pwm_receiver = true;
+  expect_rejected({level}, "'level' (id 0): the Verilated pwm_receiver core needs the pwm encoding");
+  // A period the build has no receiver model for (in a build without Verilator: any).
+  const auto built = cadmus::verilated::pwm_periods();
+  std::int64_t missing = 1023;
+  while (std::find(built.begin(), built.end(), missing) != built.end()) ++missing;
+  RegisterSpec line = command(0, "torque", Encoding::pwm, 512);
+  line.pwm_period_ticks = missing;
+  line.verilated_pwm_receiver = true;
+  expect_rejected({line}, cadmus::verilated::built()
+                              ? "'torque' (id 0): this build's Verilated pwm_receiver has PWM periods of"
+                              : "'torque' (id 0): this build has no Verilated cores: configure with");
 }
 
 TEST(RegisterEncoding, FreeFunctionsAgreeWithTheMap) {
