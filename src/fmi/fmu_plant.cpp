@@ -15,6 +15,7 @@
 #include "cadmus/error.hpp"
 #include "fmu_instance.hpp"
 #include "fmu_model.hpp"
+#include "narrow_types.hpp"
 
 namespace cadmus::fmi {
 namespace fs = std::filesystem;
@@ -128,7 +129,7 @@ void check_period(const FmuModel& m, double& step, int& substeps) {
 
 void fill_plant_table(FmuModel& m) {
   for (const auto& v : m.map.variables) {
-    const auto type = held_as_double(v.type) ? CADMUS_F64 : CADMUS_I32;
+    const auto type = static_cast<std::int32_t>(plant_type(v.type));
     m.infos.push_back({v.name.c_str(), v.unit.c_str(), static_cast<std::int32_t>(v.kind), type, 1, v.min, v.max});
   }
   double period = 0.0;
@@ -155,6 +156,12 @@ void fill_plant_table(FmuModel& m) {
   a.step_index = step_index;
   a.refresh_outputs = refresh_outputs;
   a.states_edited = states_edited;
+  a.state_count = 0;
+  for (const auto& info : m.infos) a.state_count += info.kind == CADMUS_STATE;
+  a.sampled = 0;
+  a.derivatives = nullptr;  // an imported FMU is never exported again
+  a.begin_period = nullptr;
+  a.end_period = nullptr;
 }
 
 void* create_instance(FmuModel& m) {

@@ -120,6 +120,7 @@ class Generator {
   void reset_and_step();
   void held_inputs();
   void step_function();
+  void continuous_form();
   void variable_table();
   void abi();
   void entry();
@@ -326,13 +327,15 @@ void Generator::held_inputs() {
 }
 
 void Generator::step_function() {
-  e_ << "  std::int32_t step_() {\n";
+  e_ << "  void clamp_inputs_() {\n";
   for (const auto& in : spec_.inputs) {  // inputs outside their declared range are clamped
     if (std::isfinite(in.min) || std::isfinite(in.max)) {
       e_ << "    " + in.name + " = std::clamp(" + in.name + ", " + double_literal(in.min) + ", " +
                 double_literal(in.max) + ");\n";
     }
   }
+  e_ << "  }\n\n";
+  e_ << "  std::int32_t step_() {\n    clamp_inputs_();\n";
   const bool watch = multistep() && !spec_.states.empty();
   e_ << "    x_prev_ = x_;\n"
         "    const double t0 = static_cast<double>(step_index) * step_s;\n"
@@ -357,6 +360,30 @@ void Generator::step_function() {
         "    for (std::size_t i = 0; i < x_.size(); ++i)\n"
         "      if (!std::isfinite(x_[i])) return static_cast<std::int32_t>(i);\n"
         "    return -1;\n  }\n";
+  continuous_form();
+}
+
+// The same step taken apart for a host that integrates the states itself:
+// step_() is period_begin_(), the solver, period_end_() (no multistep history
+// is involved: the host's integrator replaces the plant's).
+void Generator::continuous_form() {
+  e_ << "\n  void period_begin_() {\n    clamp_inputs_();\n    x_prev_ = x_;\n"
+        "    const double t0 = static_cast<double>(step_index) * step_s;\n"
+        "    pre_solve_(t0);\n    outputs_(t0);\n  }\n"
+        "  std::int32_t period_end_() {\n    ++step_index;\n"
+        "    const double t1 = static_cast<double>(step_index) * step_s;\n"
+        "    post_solve_(t1);\n    outputs_(t1);\n"
+        "    for (std::size_t i = 0; i < x_.size(); ++i)\n"
+        "      if (!std::isfinite(x_[i])) return static_cast<std::int32_t>(i);\n"
+        "    return -1;\n  }\n"
+        "  void continuous_derivatives_(double t, double* out) {\n    clamp_inputs_();\n";
+  if (!spec_.states.empty()) {
+    e_ << "    State_ d{};\n    derivatives_(x_, d, t);\n"
+          "    std::copy(d.begin(), d.end(), out);\n";
+  } else {
+    e_ << "    (void)out;\n";
+  }
+  e_ << "    outputs_(t);\n  }\n";
 }
 
 int kind_code(Kind k) { return static_cast<int>(k); }
@@ -424,13 +451,23 @@ void Generator::abi() {
         "    auto* q = static_cast<Plant_*>(p);\n"
         "    q->outputs_(static_cast<double>(q->step_index) * step_s);\n    return kOk_;\n  });\n}\n"
         "std::int32_t edited_(void* p) noexcept {\n"
-        "  return guarded_([&] { static_cast<Plant_*>(p)->states_edited_(); return kOk_; });\n}\n\n";
+        "  return guarded_([&] { static_cast<Plant_*>(p)->states_edited_(); return kOk_; });\n}\n"
+        "std::int32_t continuous_(void* p, double t, double* d) noexcept {\n"
+        "  return guarded_([&] { static_cast<Plant_*>(p)->continuous_derivatives_(t, d); return kOk_; });\n}\n"
+        "std::int32_t begin_period_(void* p) noexcept {\n"
+        "  return guarded_([&] { static_cast<Plant_*>(p)->period_begin_(); return kOk_; });\n}\n"
+        "std::int32_t end_period_(void* p, std::int32_t* state) noexcept {\n"
+        "  return guarded_([&] {\n    const std::int32_t bad = static_cast<Plant_*>(p)->period_end_();\n"
+        "    if (bad < 0) return kOk_;\n    *state = bad;\n"
+        "    return static_cast<std::int32_t>(CADMUS_PLANT_NON_FINITE);\n  });\n}\n\n";
   e_ << "const cadmus_plant_abi kAbi_ = {\n    CADMUS_PLANT_ABI_VERSION,\n    " +
             c_string_literal(spec_.name) + ",\n    " + c_string_literal(spec_.description) + ",\n    " +
             c_string_literal(spec_.solver.method) + ",\n    step_s,\n    kSubsteps_,\n    " +
             std::to_string(variable_count_) + ",\n    kVariables_,\n" +
             "    last_error_, create_, destroy_, reset_, step_, address_, previous_, index_, refresh_,\n"
-            "    edited_};\n\n";
+            "    edited_, " + std::to_string(spec_.states.size()) + ", " +
+            (spec_.pre_solve.present || spec_.post_solve.present ? "1" : "0") +
+            ", continuous_, begin_period_, end_period_};\n\n";
 }
 
 void Generator::entry() {

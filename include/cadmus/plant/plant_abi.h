@@ -14,10 +14,12 @@
 extern "C" {
 #endif
 
-/* Version 3: status codes, last_error, states_edited. Every version keeps
- * abi_version and name as the first two fields, so that a loader can name a
- * plant built for another version when it refuses it. */
-#define CADMUS_PLANT_ABI_VERSION 3u
+/* Version 3: status codes, last_error, states_edited. Version 4: the plant as
+ * a continuous-time model (state_count to end_period), appended so that the
+ * fields of version 3 keep their places. Every version keeps abi_version and
+ * name as the first two fields, so that a loader can name a plant built for
+ * another version when it refuses it. */
+#define CADMUS_PLANT_ABI_VERSION 4u
 #define CADMUS_PLANT_ENTRY "cadmus_plant_entry"
 
 /* What an entry point returns. */
@@ -103,6 +105,27 @@ typedef struct {
    * scenario event, a program): a multistep solver's history no longer
    * describes them, so it starts again, and the outputs are recomputed. */
   int32_t (*states_edited)(void* plant);
+
+  /* Version 4: the plant for a host that integrates its states itself (an
+   * exported FMU's Model Exchange interface, docs/fmi.md "Export"); step() is
+   * begin_period, the plant's solver over the period, end_period. The states
+   * are the first state_count variables (doubles). In the table of an
+   * imported FMU the three functions are null: it is never exported again. */
+  uint32_t state_count;
+  /* 1 when the plant has pre_solve or post_solve, which run only at the
+   * sampling instants (begin_period, end_period); 0 when its equations are
+   * its derivatives alone. */
+  uint32_t sampled;
+  /* The derivatives at the present states, inputs and parameters at time t,
+   * into dxdt (state_count values), inputs clamped to their range first as
+   * step() clamps them; the outputs are recomputed at t as well. */
+  int32_t (*derivatives)(void* plant, double t, double* dxdt);
+  /* The start of a period at t = step_index * sample_time_s: inputs clamped,
+   * the previous states kept, pre_solve, the outputs. */
+  int32_t (*begin_period)(void* plant);
+  /* The end of a period: step_index + 1, post_solve, the outputs; like
+   * step(), CADMUS_PLANT_NON_FINITE with the first state not finite. */
+  int32_t (*end_period)(void* plant, int32_t* state);
 } cadmus_plant_abi;
 
 /* Every compiled plant exports this one symbol. */
