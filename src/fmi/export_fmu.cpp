@@ -15,6 +15,7 @@
 
 #include "cadmus/error.hpp"
 #include "cadmus/plant/plant.hpp"
+#include "continuous_form.hpp"
 #include "plantdef/build_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 
@@ -50,11 +51,15 @@ struct Entry {
   std::string name, unit, description, causality, variability;
   double start, min, max;
   bool ranged;
+  bool state;
 };
 
-// Cadmus kind -> FMI causality and variability. The plant steps at the ends
-// of its periods, so everything but the inputs and parameters is discrete.
-std::vector<Entry> entries(const plant::Plant& p, const std::map<std::string, std::string>& text) {
+// Cadmus kind -> FMI causality and variability. With Model Exchange (`me`)
+// the states and outputs are continuous (a host integrates them); the
+// variables change only in pre_solve and post_solve, at the sampling
+// instants, so they are discrete. Without it (Co-Simulation only) the plant
+// steps at the ends of its periods and everything it computes is discrete.
+std::vector<Entry> entries(const plant::Plant& p, const std::map<std::string, std::string>& text, bool me) {
   std::vector<Entry> out;
   for (std::size_t i = 0; i < p.variables().size(); ++i) {
     const auto& v = p.variables()[i];
@@ -65,7 +70,8 @@ std::vector<Entry> entries(const plant::Plant& p, const std::map<std::string, st
       case plant::Kind::disturbance: causality = "input", variability = "continuous", ranged = true; break;
       case plant::Kind::parameter: causality = "parameter", variability = "tunable", ranged = true; break;
       case plant::Kind::constant: variability = "constant"; break;
-      case plant::Kind::output: causality = "output"; break;
+      case plant::Kind::output: causality = "output", variability = me ? "continuous" : "discrete"; break;
+      case plant::Kind::state: variability = me ? "continuous" : "discrete"; break;
       default: break;
     }
     const auto it = text.find(v.name);
@@ -73,7 +79,7 @@ std::vector<Entry> entries(const plant::Plant& p, const std::map<std::string, st
       const std::string name = v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]";
       ranged = ranged && std::isfinite(v.min) && std::isfinite(v.max);
       out.push_back({name, v.unit, it == text.end() ? "" : it->second, causality, variability,
-                     p.handle(i, e).get(), v.min, v.max, ranged});
+                     p.handle(i, e).get(), v.min, v.max, ranged, v.kind == plant::Kind::state});
     }
   }
   return out;
@@ -92,21 +98,81 @@ std::string variable_xml(const Entry& e, std::size_t vr, int version) {
   return fmt::format("    <Float64 {}{}/>\n", attributes, typed);
 }
 
+// der(x) of state `s` (its entry), calculated from the equations: FMI 2 names
+// the state by its index among the variables (from 1, time first), FMI 3 by
+// its value reference.
+std::string derivative_xml(const Entry& s, std::size_t state_index, std::size_t vr, int version) {
+  const std::string unit = s.unit.empty() ? "" : " unit=\"" + escaped(s.unit) + "/s\"";
+  const std::string attributes = fmt::format(
+      "name=\"der({})\" valueReference=\"{}\" causality=\"local\" variability=\"continuous\" initial=\"calculated\"",
+      escaped(s.name), vr);
+  if (version == 2) {
+    return fmt::format("    <ScalarVariable {}>\n      <Real derivative=\"{}\"{}/>\n    </ScalarVariable>\n",
+                       attributes, state_index + 2, unit);
+  }
+  return fmt::format("    <Float64 {} derivative=\"{}\"{}/>\n", attributes, state_index + 1, unit);
+}
+
+std::string model_structure(const std::vector<Entry>& list, std::size_t states, int version) {
+  std::string xml = "  <ModelStructure>\n";
+  const std::size_t first_derivative = list.size() + 1;  // value reference; FMI 2 index is one more
+  if (version == 2) {
+    auto unknowns = [&](const char* element, const std::vector<std::size_t>& refs) {
+      if (refs.empty()) return;
+      xml += fmt::format("    <{}>\n", element);
+      for (const auto r : refs) xml += fmt::format("      <Unknown index=\"{}\"/>\n", r + 1);
+      xml += fmt::format("    </{}>\n", element);
+    };
+    std::vector<std::size_t> outputs, derivatives;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (list[i].causality == "output") outputs.push_back(i + 1);
+    }
+    for (std::size_t k = 0; k < states; ++k) derivatives.push_back(first_derivative + k);
+    unknowns("Outputs", outputs);
+    unknowns("Derivatives", derivatives);
+    unknowns("InitialUnknowns", derivatives);  // the only variables with initial="calculated"
+  } else {
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (list[i].causality == "output") xml += fmt::format("    <Output valueReference=\"{}\"/>\n", i + 1);
+    }
+    for (std::size_t k = 0; k < states; ++k) {
+      xml += fmt::format("    <ContinuousStateDerivative valueReference=\"{}\"/>\n", first_derivative + k);
+    }
+    for (std::size_t k = 0; k < states; ++k) {
+      xml += fmt::format("    <InitialUnknown valueReference=\"{}\"/>\n", first_derivative + k);
+    }
+  }
+  return xml + "  </ModelStructure>\n";
+}
+
 std::string model_description(const plant::Plant& p, const plantdef::PlantSpec& spec, const std::string& token,
-                              int version) {
-  const auto list = entries(p, descriptions(spec));
+                              int version, bool me) {
+  const auto list = entries(p, descriptions(spec), me);
   std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   xml += fmt::format("<fmiModelDescription fmiVersion=\"{}\" modelName=\"{}\" description=\"{}\" {}=\"{}\" "
                      "generationTool=\"Cadmus\" variableNamingConvention=\"flat\"{}>\n",
                      version == 2 ? "2.0" : "3.0", escaped(spec.name), escaped(spec.description),
                      version == 2 ? "guid" : "instantiationToken", token,
                      version == 2 ? " numberOfEventIndicators=\"0\"" : "");
-  xml += fmt::format("  <ModelExchange modelIdentifier=\"{}\"/>\n", spec.name);
+  const bool sampled = spec.pre_solve.present || spec.post_solve.present;
+  if (me) {
+    // Said in the file itself, for whoever reads it: what a host integrates.
+    xml += fmt::format("  <!-- Model Exchange: the {} states are continuous states, their derivatives the plant's own "
+                       "equations.{} -->\n",
+                       spec.states.size(),
+                       sampled ? fmt::format(" pre_solve and post_solve run only at the sampling instants, time "
+                                             "events every {:.17g} s; the variables they set are held between them.",
+                                             p.sample_time_s())
+                               : "");
+    xml += fmt::format("  <ModelExchange modelIdentifier=\"{}\"/>\n", spec.name);
+  }
   xml += fmt::format("  <CoSimulation modelIdentifier=\"{}\"{}/>\n", spec.name,
                      version == 3 ? fmt::format(" fixedInternalStepSize=\"{:.17g}\"", p.sample_time_s()) : "");
   std::set<std::string> units;
   for (const auto& e : list) {
-    if (!e.unit.empty()) units.insert(e.unit);
+    if (e.unit.empty()) continue;
+    units.insert(e.unit);
+    if (me && e.state) units.insert(e.unit + "/s");
   }
   if (!units.empty()) {
     xml += "  <UnitDefinitions>\n";
@@ -120,17 +186,11 @@ std::string model_description(const plant::Plant& p, const plantdef::PlantSpec& 
                       : "    <Float64 name=\"time\" valueReference=\"0\" causality=\"independent\" "
                         "variability=\"continuous\"/>\n";
   for (std::size_t i = 0; i < list.size(); ++i) xml += variable_xml(list[i], i + 1, version);
-  xml += "  </ModelVariables>\n  <ModelStructure>\n";
-  if (version == 2) xml += "    <Outputs>\n";
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    if (list[i].causality != "output") continue;
-    // FMI 2 names a variable by its index (from 1, time first); FMI 3 by its reference.
-    xml += version == 2 ? fmt::format("      <Unknown index=\"{}\"/>\n", i + 2)
-                        : fmt::format("    <Output valueReference=\"{}\"/>\n", i + 1);
-  }
-  if (version == 2) xml += "    </Outputs>\n";
-  xml += "  </ModelStructure>\n</fmiModelDescription>\n";
-  return xml;
+  const std::size_t states = me ? spec.states.size() : 0;
+  for (std::size_t k = 0; k < states; ++k) xml += derivative_xml(list[k], k, list.size() + 1 + k, version);
+  xml += "  </ModelVariables>\n";
+  xml += model_structure(list, states, version);
+  return xml + "</fmiModelDescription>\n";
 }
 
 class Archive {
@@ -171,7 +231,7 @@ class Archive {
 
 }  // namespace
 
-void export_fmu(const fs::path& plant_file, const fs::path& out, int version) {
+std::string export_fmu(const fs::path& plant_file, const fs::path& out, int version) {
   if (version != 2 && version != 3) {
     throw Error(ErrorCode::invalid_argument, fmt::format("--fmi {}: Cadmus exports FMI 2 or 3", version));
   }
@@ -184,12 +244,15 @@ void export_fmu(const fs::path& plant_file, const fs::path& out, int version) {
   const std::string token = "{cadmus-plant-" + spec.name + "-" + built.shared_object.parent_path().filename().string() + "}";
   const fs::path wrapper = fs::path(CADMUS_FMU_WRAPPER_DIR) / fmt::format("cadmus_fmu_wrapper_fmi{}.so", version);
   const std::string platform = version == 2 ? "linux64" : "x86_64-linux";
+  const std::string obstacle = continuous_form_obstacle(spec);
   Archive a(out);
-  a.text("modelDescription.xml", model_description(plant, spec, token, version));
+  a.text("modelDescription.xml", model_description(plant, spec, token, version, obstacle.empty()));
   a.file("binaries/" + platform + "/" + spec.name + ".so", wrapper);
   a.file("resources/plant.so", built.shared_object);
   a.file("resources/libcadmus_core.so", options.library_dir / "libcadmus_core.so");
   a.close();
+  if (obstacle.empty()) return "";
+  return fmt::format("{}: the FMU offers Co-Simulation only, no Model Exchange: {}", plant_file.string(), obstacle);
 }
 
 }  // namespace cadmus::fmi

@@ -5,12 +5,17 @@
  *
  * Value reference 0 is time; reference r >= 1 is element r - 1 of the plant's
  * variables counted element by element, in the plant's order (the order the
- * model description lists them in).
+ * model description lists them in); after them, one reference per state for
+ * its derivative (Model Exchange).
  *
  * Co-Simulation: doStep runs the plant's own solver for h / period steps (h a
- * whole number of periods). Model Exchange: the plant is a sampled-data
- * system without continuous states; each period ends in a time event at which
- * the plant steps, so its values are piecewise constant, as its records are. */
+ * whole number of periods). Model Exchange: the plant's states are the
+ * continuous states, their derivatives its own equations (plant_abi.h
+ * version 4, `derivatives`); the host integrates them. A plant with pre_solve
+ * or post_solve has a time event at the end of each period, where they run
+ * (end_period, then begin_period), as they run between the plant's own steps.
+ * The exporter offers Model Exchange only for a plant whose derivatives and
+ * outputs do not depend on its own step (src/fmi/continuous_form.cpp). */
 #include <dlfcn.h>
 #include <math.h>
 #include <stdarg.h>
@@ -47,6 +52,14 @@ typedef struct {
   double time;
   int dirty;          /* inputs or parameters set since the outputs were computed */
   int states_written; /* states set from outside since the last step */
+  /* Model Exchange */
+  int me;
+  uint32_t n_states;
+  double* x;          /* the plant's states: contiguous, variables 0 .. n_states - 1 */
+  double* dx;         /* their derivatives at (time, x) once `evaluated` */
+  double* x_before;   /* the states before an event, to tell whether it changed them */
+  int evaluated;      /* dx and the outputs are those of the present time, states, inputs */
+  int begun;          /* the first period has begun (pre_solve at t = 0, the first event) */
 #if FMI_VERSION == 2
   fmi2CallbackFunctions cb;
 #else
@@ -121,6 +134,10 @@ static int open_plant(Wrapper* w, const char* resources) {
   uint32_t n = 0;
   for (uint32_t i = 0; i < w->abi->variable_count; ++i) n += w->abi->variables[i].length;
   w->n_refs = n;
+  w->n_states = w->abi->state_count;
+  w->x = w->n_states ? (double*)w->abi->address(w->plant, 0) : NULL;
+  w->dx = calloc(w->n_states ? w->n_states : 1, sizeof *w->dx);
+  w->x_before = calloc(w->n_states ? w->n_states : 1, sizeof *w->x_before);
   w->variable = calloc(n ? n : 1, sizeof *w->variable);
   w->element = calloc(n ? n : 1, sizeof *w->element);
   n = 0;
@@ -140,6 +157,8 @@ static void close_wrapper(Wrapper* w) {
   if (w->core) dlclose(w->core);
   free(w->variable);
   free(w->element);
+  free(w->dx);
+  free(w->x_before);
   free(w);
 }
 
@@ -149,9 +168,10 @@ static int token_fits(const Wrapper* w, const char* token) {
   return token && strncmp(token, expected, strlen(expected)) == 0;
 }
 
-static Wrapper* make(const char* name) {
+static Wrapper* make(const char* name, int me) {
   Wrapper* w = calloc(1, sizeof *w);
   if (w) snprintf(w->name, sizeof w->name, "%s", name ? name : "?");
+  if (w) w->me = me;
   return w;
 }
 
@@ -177,6 +197,7 @@ static void* storage(Wrapper* w, uint32_t ref) {
 
 static double read_value(Wrapper* w, uint32_t ref) {
   if (ref == 0) return w->time;
+  if (ref > w->n_refs) return w->dx[ref - w->n_refs - 1];
   const void* p = storage(w, ref);
   switch (w->abi->variables[w->variable[ref - 1]].type) {
     case CADMUS_F32: return *(const float*)p;
@@ -209,8 +230,9 @@ static void write_value(Wrapper* w, uint32_t ref, double v) {
 }
 
 static Status refs_ok(Wrapper* w, const uint32_t* vr, size_t n) {
+  const uint32_t last = w->n_refs + (w->me ? w->n_states : 0);
   for (size_t i = 0; i < n; ++i) {
-    if (vr[i] > w->n_refs) {
+    if (vr[i] > last) {
       say(w, "a value reference this FMU does not declare");
       return S_ERROR;
     }
@@ -218,8 +240,19 @@ static Status refs_ok(Wrapper* w, const uint32_t* vr, size_t n) {
   return S_OK;
 }
 
+/* Model Exchange: the derivatives and outputs at the present time, states and
+ * inputs, computed once however many of them are read. */
+static Status evaluate(Wrapper* w) {
+  if (w->evaluated) return S_OK;
+  if (w->abi->derivatives(w->plant, w->time, w->dx) != CADMUS_PLANT_OK) return fail(w, "the derivatives failed");
+  w->evaluated = 1;
+  w->dirty = w->states_written = 0;
+  return S_OK;
+}
+
 /* Before values are read: what was set since is taken in. */
 static Status settle(Wrapper* w) {
+  if (w->me) return evaluate(w);
   if (w->states_written) {
     w->states_written = 0;
     w->dirty = 0;
@@ -242,14 +275,19 @@ static Status set_doubles(Wrapper* w, const uint32_t* vr, size_t n, const double
   if (refs_ok(w, vr, n) != S_OK) return S_ERROR;
   for (size_t i = 0; i < n; ++i) {
     if (vr[i] == 0) continue;
-    const int32_t kind = w->abi->variables[w->variable[vr[i] - 1]].kind;
+    const int32_t kind = vr[i] > w->n_refs ? CADMUS_VARIABLE : w->abi->variables[w->variable[vr[i] - 1]].kind;
     if (kind == CADMUS_CONSTANT) {
       say(w, "a constant cannot be set");
+      return S_ERROR;
+    }
+    if (vr[i] > w->n_refs) {
+      say(w, "a derivative cannot be set");
       return S_ERROR;
     }
     write_value(w, vr[i], in[i]);
     if (kind == CADMUS_STATE) w->states_written = 1;
     else w->dirty = 1;
+    w->evaluated = 0;
   }
   return S_OK;
 }
@@ -283,22 +321,85 @@ static Status do_step(Wrapper* w, double t, double h) {
   return s;
 }
 
-/* Model Exchange: the plant steps at each time event, the ends of its periods. */
+/* Model Exchange: a plant with pre_solve or post_solve has a time event at
+ * each end of a period; one without has none. */
+static int has_time_events(const Wrapper* w) { return w->abi->sampled != 0; }
+
 static double next_event(const Wrapper* w) {
   return (double)(w->abi->step_index(w->plant) + 1) * w->abi->sample_time_s;
 }
 
-static Status event_update(Wrapper* w) {
-  const double period = w->abi->sample_time_s;
-  while (w->time >= next_event(w) - 1e-9 * period) {
-    if (step_plant(w, 1) != S_OK) return S_ERROR;
+static Status check_end(Wrapper* w, int32_t s) {
+  if (s == CADMUS_PLANT_NON_FINITE) {
+    say(w, "a state of the plant is no longer finite");
+    return S_ERROR;
   }
+  return s == CADMUS_PLANT_OK ? S_OK : fail(w, "the plant's post_solve failed");
+}
+
+/* The event at the present time: the first one (after initialisation) begins
+ * the first period with pre_solve at t = 0; each later one ends the periods
+ * that ended by now with post_solve, then begins the next with pre_solve, as
+ * between two of the plant's own steps. The values before it are the plant's
+ * record at that time. *changed says whether a state was written. */
+static Status event_update(Wrapper* w, int* changed) {
+  *changed = 0;
+  if (!has_time_events(w)) return S_OK;
+  const double period = w->abi->sample_time_s;
+  const size_t bytes = w->n_states * sizeof *w->x;
+  if (bytes) memcpy(w->x_before, w->x, bytes);
+  if (!w->begun) {
+    if (w->abi->begin_period(w->plant) != CADMUS_PLANT_OK) return fail(w, "the plant's pre_solve failed");
+    w->begun = 1;
+  }
+  while (w->time >= next_event(w) - 1e-9 * period) {
+    int32_t state = -1;
+    if (check_end(w, w->abi->end_period(w->plant, &state)) != S_OK) return S_ERROR;
+    if (w->abi->begin_period(w->plant) != CADMUS_PLANT_OK) return fail(w, "the plant's pre_solve failed");
+  }
+  *changed = bytes && memcmp(w->x_before, w->x, bytes) != 0;
+  w->evaluated = 0;
+  return S_OK;
+}
+
+static Status exit_initialization(Wrapper* w) { return settle(w); }
+
+static void set_time(Wrapper* w, double t) {
+  if (t != w->time) w->evaluated = 0;
+  w->time = t;
+}
+
+static Status get_states(Wrapper* w, double* x, size_t n) {
+  if (n != w->n_states) return fail(w, "the number of continuous states is not this FMU's");
+  if (n) memcpy(x, w->x, n * sizeof *x);
+  return S_OK;
+}
+
+static Status set_states(Wrapper* w, const double* x, size_t n) {
+  if (n != w->n_states) return fail(w, "the number of continuous states is not this FMU's");
+  if (n && memcmp(x, w->x, n * sizeof *x) != 0) {
+    memcpy(w->x, x, n * sizeof *x);
+    w->evaluated = 0;
+  }
+  return S_OK;
+}
+
+static Status get_derivatives(Wrapper* w, double* dx, size_t n) {
+  if (n != w->n_states) return fail(w, "the number of continuous states is not this FMU's");
+  if (evaluate(w) != S_OK) return S_ERROR;
+  if (n) memcpy(dx, w->dx, n * sizeof *dx);
+  return S_OK;
+}
+
+static Status get_nominals(Wrapper* w, double* x, size_t n) {
+  if (n != w->n_states) return fail(w, "the number of continuous states is not this FMU's");
+  for (size_t i = 0; i < n; ++i) x[i] = 1.0; /* the plant declares no scales */
   return S_OK;
 }
 
 static Status reset_plant(Wrapper* w) {
   w->time = 0.0;
-  w->dirty = w->states_written = 0;
+  w->dirty = w->states_written = w->evaluated = w->begun = 0;
   return w->abi->reset(w->plant) == CADMUS_PLANT_OK ? S_OK : fail(w, "the plant's reset failed");
 }
 
@@ -306,8 +407,8 @@ static Status reset_plant(Wrapper* w) {
 
 EXPORT fmi2Component fmi2Instantiate(fmi2String name, fmi2Type type, fmi2String guid, fmi2String location,
                                      const fmi2CallbackFunctions* cb, fmi2Boolean visible, fmi2Boolean logging) {
-  (void)type, (void)visible, (void)logging;
-  Wrapper* w = make(name);
+  (void)visible, (void)logging;
+  Wrapper* w = make(name, type == fmi2ModelExchange);
   if (!w) return NULL;
   if (cb) w->cb = *cb;
   return finish_make(w, guid, location);
@@ -320,7 +421,7 @@ EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean td, fmi2Real 
   return fmi2OK;
 }
 EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c) { (void)c; return fmi2OK; }
-EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return settle(c); }
+EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c) { return exit_initialization(c); }
 EXPORT fmi2Status fmi2Terminate(fmi2Component c) { (void)c; return fmi2OK; }
 EXPORT fmi2Status fmi2Reset(fmi2Component c) { return reset_plant(c); }
 EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t n, fmi2Real v[]) {
@@ -350,13 +451,14 @@ EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real t, fmi2Real h, fmi2Boolea
 EXPORT fmi2Status fmi2EnterEventMode(fmi2Component c) { (void)c; return fmi2OK; }
 EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo* info) {
   Wrapper* w = c;
-  const fmi2Status s = event_update(w);
+  int changed = 0;
+  const fmi2Status s = event_update(w, &changed);
   info->newDiscreteStatesNeeded = fmi2False;
   info->terminateSimulation = fmi2False;
   info->nominalsOfContinuousStatesChanged = fmi2False;
-  info->valuesOfContinuousStatesChanged = fmi2False;
-  info->nextEventTimeDefined = fmi2True;
-  info->nextEventTime = next_event(w);
+  info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
+  info->nextEventTimeDefined = has_time_events(w) ? fmi2True : fmi2False;
+  info->nextEventTime = has_time_events(w) ? next_event(w) : 0.0;
   return s;
 }
 EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c) { (void)c; return fmi2OK; }
@@ -368,31 +470,25 @@ EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component c, fmi2Boolean no_se
   return fmi2OK;
 }
 EXPORT fmi2Status fmi2SetTime(fmi2Component c, fmi2Real t) {
-  ((Wrapper*)c)->time = t;
+  set_time(c, t);
   return fmi2OK;
 }
-EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n) {
-  (void)c, (void)x;
-  return n ? fmi2Error : fmi2OK;
-}
-EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t n) {
-  (void)c, (void)x;
-  return n ? fmi2Error : fmi2OK;
-}
-EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real dx[], size_t n) {
-  (void)c, (void)dx;
-  return n ? fmi2Error : fmi2OK;
+EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t n) { return set_states(c, x, n); }
+EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t n) { return get_states(c, x, n); }
+EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real dx[], size_t n) { return get_derivatives(c, dx, n); }
+EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x[], size_t n) {
+  return get_nominals(c, x, n);
 }
 EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real z[], size_t n) {
-  (void)c, (void)z;
-  return n ? fmi2Error : fmi2OK;
+  (void)z;
+  return n ? fail(c, "this FMU has no event indicators") : fmi2OK;
 }
 
 #else
 
 static Wrapper* make3(fmi3String name, fmi3String token, fmi3String resources, fmi3InstanceEnvironment env,
-                      fmi3LogMessageCallback log) {
-  Wrapper* w = make(name);
+                      fmi3LogMessageCallback log, int me) {
+  Wrapper* w = make(name, me);
   if (!w) return NULL;
   w->env = env;
   w->log = log;
@@ -402,7 +498,7 @@ EXPORT fmi3Instance fmi3InstantiateModelExchange(fmi3String name, fmi3String tok
                                                  fmi3Boolean visible, fmi3Boolean logging,
                                                  fmi3InstanceEnvironment env, fmi3LogMessageCallback log) {
   (void)visible, (void)logging;
-  return make3(name, token, resources, env, log);
+  return make3(name, token, resources, env, log, 1);
 }
 EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String token, fmi3String resources,
                                                 fmi3Boolean visible, fmi3Boolean logging, fmi3Boolean event_mode,
@@ -410,7 +506,7 @@ EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String name, fmi3String toke
                                                 size_t n_required, fmi3InstanceEnvironment env,
                                                 fmi3LogMessageCallback log, fmi3IntermediateUpdateCallback update) {
   (void)visible, (void)logging, (void)event_mode, (void)early_return, (void)required, (void)n_required, (void)update;
-  return make3(name, token, resources, env, log);
+  return make3(name, token, resources, env, log, 0);
 }
 EXPORT void fmi3FreeInstance(fmi3Instance c) { close_wrapper(c); }
 EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean td, fmi3Float64 tol, fmi3Float64 start,
@@ -419,7 +515,7 @@ EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance c, fmi3Boolean td, fm
   ((Wrapper*)c)->time = start;
   return fmi3OK;
 }
-EXPORT fmi3Status fmi3ExitInitializationMode(fmi3Instance c) { return settle(c); }
+EXPORT fmi3Status fmi3ExitInitializationMode(fmi3Instance c) { return exit_initialization(c); }
 EXPORT fmi3Status fmi3EnterEventMode(fmi3Instance c) { (void)c; return fmi3OK; }
 EXPORT fmi3Status fmi3Terminate(fmi3Instance c) { (void)c; return fmi3OK; }
 EXPORT fmi3Status fmi3Reset(fmi3Instance c) { return reset_plant(c); }
@@ -461,13 +557,14 @@ EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance c, fmi3Boolean* more, fm
                                            fmi3Boolean* nominals, fmi3Boolean* values, fmi3Boolean* defined,
                                            fmi3Float64* next) {
   Wrapper* w = c;
-  const fmi3Status s = event_update(w);
+  int changed = 0;
+  const fmi3Status s = event_update(w, &changed);
   *more = false;
   *stop = false;
   *nominals = false;
-  *values = false;
-  *defined = true;
-  *next = next_event(w);
+  *values = changed != 0;
+  *defined = has_time_events(w) != 0;
+  *next = has_time_events(w) ? next_event(w) : 0.0;
   return s;
 }
 EXPORT fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance c) { (void)c; return fmi3OK; }
@@ -479,24 +576,29 @@ EXPORT fmi3Status fmi3CompletedIntegratorStep(fmi3Instance c, fmi3Boolean no_set
   return fmi3OK;
 }
 EXPORT fmi3Status fmi3SetTime(fmi3Instance c, fmi3Float64 t) {
-  ((Wrapper*)c)->time = t;
+  set_time(c, t);
   return fmi3OK;
 }
-EXPORT fmi3Status fmi3SetContinuousStates(fmi3Instance c, const fmi3Float64 x[], size_t n) {
-  (void)c, (void)x;
-  return n ? fmi3Error : fmi3OK;
-}
-EXPORT fmi3Status fmi3GetContinuousStates(fmi3Instance c, fmi3Float64 x[], size_t n) {
-  (void)c, (void)x;
-  return n ? fmi3Error : fmi3OK;
-}
+EXPORT fmi3Status fmi3SetContinuousStates(fmi3Instance c, const fmi3Float64 x[], size_t n) { return set_states(c, x, n); }
+EXPORT fmi3Status fmi3GetContinuousStates(fmi3Instance c, fmi3Float64 x[], size_t n) { return get_states(c, x, n); }
 EXPORT fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance c, fmi3Float64 dx[], size_t n) {
-  (void)c, (void)dx;
-  return n ? fmi3Error : fmi3OK;
+  return get_derivatives(c, dx, n);
+}
+EXPORT fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance c, fmi3Float64 x[], size_t n) {
+  return get_nominals(c, x, n);
+}
+EXPORT fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance c, size_t* n) {
+  *n = ((Wrapper*)c)->n_states;
+  return fmi3OK;
+}
+EXPORT fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance c, size_t* n) {
+  (void)c;
+  *n = 0;
+  return fmi3OK;
 }
 EXPORT fmi3Status fmi3GetEventIndicators(fmi3Instance c, fmi3Float64 z[], size_t n) {
-  (void)c, (void)z;
-  return n ? fmi3Error : fmi3OK;
+  (void)z;
+  return n ? fail(c, "this FMU has no event indicators") : fmi3OK;
 }
 
 #endif
