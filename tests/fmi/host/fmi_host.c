@@ -2,13 +2,17 @@
  * standard's C API (FMI 2.0 and 3.0), sharing no code with Cadmus's importer:
  * its own declarations of the few functions it calls, its own scan of the
  * model description. It runs an unpacked FMU through Co-Simulation (doStep)
- * or Model Exchange (a time-event loop for an FMU without continuous states)
- * and prints one CSV row per step:
+ * or Model Exchange, integrating the continuous states itself with the
+ * classical fourth-order Runge-Kutta method (me) or the explicit Euler method
+ * (me-euler) at a fixed step, handling time events at the step's end, and
+ * prints one CSV row per step:
  *
- *   fmi_host DIR 2|3 cs|me STEP STEPS [name=value ...] -- name ...
+ *   fmi_host DIR 2|3 cs|me|me-euler STEP STEPS [name=value ...] -- name ...
  *
  * DIR is the unpacked FMU; values are set after instantiation, before
- * initialisation. Exit status 1 with a message on any failure. */
+ * initialisation. Under Model Exchange a row holds the values at t as the
+ * integration reached it, before an event at t is handled (the left limits).
+ * Exit status 1 with a message on any failure. */
 #include <dlfcn.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -89,6 +93,62 @@ static unsigned reference_of(const char* name) {
   return (unsigned)strtoul(vr, NULL, 10);
 }
 
+/* The number of continuous states: the model structure's derivatives. */
+static size_t count_states(int version) {
+  size_t n = 0;
+  if (version == 3) {
+    for (const char* p = text; (p = strstr(p, "<ContinuousStateDerivative")) != NULL; ++p) ++n;
+    return n;
+  }
+  const char* p = strstr(text, "<Derivatives>");
+  const char* end = p ? strstr(p, "</Derivatives>") : NULL;
+  for (; p && (p = strstr(p, "<Unknown")) != NULL && p < end; ++p) ++n;
+  return n;
+}
+
+/* The Model Exchange calls the integrator makes, the same shape in both versions. */
+typedef struct {
+  Instance c;
+  int (*set_time)(Instance, double);
+  int (*set_states)(Instance, const double*, size_t);
+  int (*get_states)(Instance, double*, size_t);
+  int (*get_derivatives)(Instance, double*, size_t);
+  size_t n;
+} Model;
+
+static void slope(const Model* m, double t, const double* x, double* dx) {
+  if (m->set_time(m->c, t) > 1 || m->set_states(m->c, x, m->n) > 1 || m->get_derivatives(m->c, dx, m->n) > 1) {
+    die("evaluating the derivatives failed", NULL);
+  }
+}
+
+/* One step of h from t: RK4 (k1..k4 at t, t + h/2, t + h/2, t + h) or Euler;
+ * the FMU is left at t + h with the new states. */
+static void integrate(const Model* m, double t, double h, bool euler) {
+  enum { kMax = 256 };
+  double x[kMax], k1[kMax], k2[kMax], k3[kMax], k4[kMax], y[kMax];
+  const size_t n = m->n;
+  if (n > kMax) die("too many continuous states for this host", NULL);
+  if (n == 0) {
+    if (m->set_time(m->c, t + h) > 1) die("setting the time failed", NULL);
+    return;
+  }
+  if (m->get_states(m->c, x, n) > 1) die("reading the continuous states failed", NULL);
+  slope(m, t, x, k1);
+  if (euler) {
+    for (size_t i = 0; i < n; ++i) y[i] = x[i] + h * k1[i];
+  } else {
+    for (size_t i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k1[i];
+    slope(m, t + 0.5 * h, y, k2);
+    for (size_t i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k2[i];
+    slope(m, t + 0.5 * h, y, k3);
+    for (size_t i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
+    slope(m, t + h, y, k4);
+    for (size_t i = 0; i < n; ++i) y[i] = x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+  }
+  if (m->set_time(m->c, t + h) > 1 || m->set_states(m->c, y, n) > 1) die("setting the new states failed", NULL);
+}
+
 static void read_description(const char* dir) {
   char path[4096];
   snprintf(path, sizeof path, "%s/modelDescription.xml", dir);
@@ -104,9 +164,12 @@ int main(int argc, char** argv) {
   const char* dir = argv[1];
   const int version = atoi(argv[2]);
   const bool cs = strcmp(argv[3], "cs") == 0;
+  const bool euler = strcmp(argv[3], "me-euler") == 0;
+  if (!cs && !euler && strcmp(argv[3], "me") != 0) die("the interface is cs, me or me-euler, not", argv[3]);
   const double h = atof(argv[4]);
   const long steps = atol(argv[5]);
   read_description(dir);
+  const size_t n_states = count_states(version);
   const char* root = strstr(text, "<fmiModelDescription");
   if (!root) die("not a model description", dir);
   char id[256], token[512];
@@ -160,35 +223,35 @@ int main(int argc, char** argv) {
     Status2 (*new_discrete)(Instance, EventInfo2*) = cs ? NULL : need("fmi2NewDiscreteStates");
     Status2 (*continuous)(Instance) = cs ? NULL : need("fmi2EnterContinuousTimeMode");
     Status2 (*event_mode)(Instance) = cs ? NULL : need("fmi2EnterEventMode");
-    Status2 (*set_time)(Instance, double) = cs ? NULL : need("fmi2SetTime");
+    Model m = {c, cs ? NULL : need("fmi2SetTime"), cs ? NULL : need("fmi2SetContinuousStates"),
+               cs ? NULL : need("fmi2GetContinuousStates"), cs ? NULL : need("fmi2GetDerivatives"), n_states};
+    Status2 (*completed)(Instance, int, int*, int*) = cs ? NULL : need("fmi2CompletedIntegratorStep");
     EventInfo2 info = {1, 0, 0, 0, 0, 0.0};
-    if (!cs) {
-      while (info.new_discrete_states_needed) {
-        if (new_discrete(c, &info) > 1) die("fmi2NewDiscreteStates failed", NULL);
-      }
-      continuous(c);
-    }
     for (long k = 0; k <= steps; ++k) {
       const double t = k * h;
       if (k > 0) {
         if (cs) {
           if (do_step(c, (k - 1) * h, h, 1) > 1) die("fmi2DoStep failed", NULL);
         } else {
-          set_time(c, t);
-          if (info.next_time_defined && info.next_time <= t + 1e-9 * h) {
-            event_mode(c);
-            info.new_discrete_states_needed = 1;
-            while (info.new_discrete_states_needed) {
-              if (new_discrete(c, &info) > 1) die("fmi2NewDiscreteStates failed", NULL);
-            }
-            continuous(c);
-          }
+          integrate(&m, (k - 1) * h, h, euler);
+          int enter_event = 0, terminate = 0;
+          if (completed(c, 1, &enter_event, &terminate) > 1) die("fmi2CompletedIntegratorStep failed", NULL);
         }
       }
       if (n_out && get_real(c, out_vr, (size_t)n_out, values) > 1) die("fmi2GetReal failed", NULL);
       printf("%.17g", t);
       for (int i = 0; i < n_out; ++i) printf(",%.17g", values[i]);
       printf("\n");
+      /* The event iteration after initialisation (the FMU is in event mode), and
+       * at each time event the integration reached. */
+      if (!cs && (k == 0 || (info.next_time_defined && info.next_time <= t + 1e-9 * h))) {
+        if (k > 0) event_mode(c);
+        info.new_discrete_states_needed = 1;
+        while (info.new_discrete_states_needed) {
+          if (new_discrete(c, &info) > 1) die("fmi2NewDiscreteStates failed", NULL);
+        }
+        continuous(c);
+      }
     }
   } else {
     snprintf(resources, sizeof resources, "%s/resources/", dir);
@@ -211,15 +274,15 @@ int main(int argc, char** argv) {
     int (*update)(Instance, bool*, bool*, bool*, bool*, bool*, double*) = cs ? NULL : need("fmi3UpdateDiscreteStates");
     int (*continuous)(Instance) = cs ? NULL : need("fmi3EnterContinuousTimeMode");
     int (*event_mode)(Instance) = cs ? NULL : need("fmi3EnterEventMode");
-    int (*set_time)(Instance, double) = cs ? NULL : need("fmi3SetTime");
+    Model m = {c, cs ? NULL : need("fmi3SetTime"), cs ? NULL : need("fmi3SetContinuousStates"),
+               cs ? NULL : need("fmi3GetContinuousStates"), cs ? NULL : need("fmi3GetContinuousStateDerivatives"),
+               n_states};
+    int (*completed)(Instance, bool, bool*, bool*) = cs ? NULL : need("fmi3CompletedIntegratorStep");
+    int (*count)(Instance, size_t*) = cs ? NULL : need("fmi3GetNumberOfContinuousStates");
+    size_t counted = 0;
+    if (!cs && (count(c, &counted) > 1 || counted != n_states)) die("the FMU's number of states is not its model description's", NULL);
     bool more = true, stop = false, nominals = false, changed = false, defined = false;
     double next = 0.0;
-    if (!cs) {
-      while (more) {
-        if (update(c, &more, &stop, &nominals, &changed, &defined, &next) > 1) die("fmi3UpdateDiscreteStates failed", NULL);
-      }
-      continuous(c);
-    }
     for (long k = 0; k <= steps; ++k) {
       const double t = k * h;
       if (k > 0) {
@@ -228,21 +291,23 @@ int main(int argc, char** argv) {
           double last = 0.0;
           if (do_step(c, (k - 1) * h, h, true, &event, &stop, &early, &last) > 1) die("fmi3DoStep failed", NULL);
         } else {
-          set_time(c, t);
-          if (defined && next <= t + 1e-9 * h) {
-            event_mode(c);
-            more = true;
-            while (more) {
-              if (update(c, &more, &stop, &nominals, &changed, &defined, &next) > 1) die("fmi3UpdateDiscreteStates failed", NULL);
-            }
-            continuous(c);
-          }
+          integrate(&m, (k - 1) * h, h, euler);
+          bool enter_event = false, terminate = false;
+          if (completed(c, true, &enter_event, &terminate) > 1) die("fmi3CompletedIntegratorStep failed", NULL);
         }
       }
       if (n_out && get_real(c, out_vr, (size_t)n_out, values, (size_t)n_out) > 1) die("fmi3GetFloat64 failed", NULL);
       printf("%.17g", t);
       for (int i = 0; i < n_out; ++i) printf(",%.17g", values[i]);
       printf("\n");
+      if (!cs && (k == 0 || (defined && next <= t + 1e-9 * h))) {
+        if (k > 0) event_mode(c);
+        more = true;
+        while (more) {
+          if (update(c, &more, &stop, &nominals, &changed, &defined, &next) > 1) die("fmi3UpdateDiscreteStates failed", NULL);
+        }
+        continuous(c);
+      }
     }
   }
   return 0;
