@@ -36,6 +36,15 @@ MeIntegrator::MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indica
 void MeIntegrator::start(double t) {
   t_ = t;
   fmu_.now_s = t;
+  fmu_.get_states(x_);
+  pending_ = true;
+}
+
+// The event the FMU waits in (event mode) is handled now.
+void MeIntegrator::settle_pending() {
+  if (!pending_) return;
+  pending_ = false;
+  fmu_.now_s = t_;
   event_iteration();
 }
 
@@ -70,12 +79,21 @@ void MeIntegrator::handle_event() {
 
 void MeIntegrator::in_event_mode(const std::function<void()>& set) {
   fmu_.now_s = t_;
+  if (pending_) {  // already in event mode: the iteration follows at the advance
+    set();
+    return;
+  }
   fmu_.enter_event_mode();
   set();
   event_iteration();
 }
 
 void MeIntegrator::states_edited() {
+  // Continuous states are set in continuous-time mode only (FMI 2.0 section
+  // 3.2.3, FMI 3.0 section 3.2): a waiting event is handled first.
+  const State edited = x_;
+  settle_pending();
+  x_ = edited;
   fmu_.now_s = t_;
   fmu_.set_time(t_);
   fmu_.set_states(x_);
@@ -83,7 +101,7 @@ void MeIntegrator::states_edited() {
 }
 
 void MeIntegrator::inputs_set() {
-  if (z_.empty()) return;
+  if (z_.empty() || pending_) return;  // a waiting event re-reads the indicators
   fmu_.get_indicators(z1_);
   if (crossed(z_, z1_)) handle_event();
   else z_.swap(z1_);
@@ -137,6 +155,7 @@ double MeIntegrator::locate(double t, double h, State& x_event) {
 }
 
 void MeIntegrator::advance(double t_end) {
+  settle_pending();
   const double eps = 1e-12 * std::max(1.0, std::abs(t_end));
   for (int n = 0; t_ < t_end - eps; ++n) {
     if (n == max_events_per_step) {
@@ -175,7 +194,14 @@ void MeIntegrator::advance(double t_end) {
     const bool step_event = fmu_.completed_integrator_step(terminate);
     if (terminate) terminated();
     if (timed) next_defined_ = false;
-    if (timed || step_event) handle_event();
+    if (!timed && !step_event) continue;
+    if (t_ >= t_end - eps) {  // on the period's end: after the next period's inputs are set
+      ++events_;
+      fmu_.enter_event_mode();
+      pending_ = true;
+      break;
+    }
+    handle_event();
   }
   t_ = t_end;
 }

@@ -13,6 +13,12 @@
 // Each event is the FMI event iteration (update discrete states until none
 // is needed), then continuous-time mode again with the states re-read
 // (reinitialisation), and the indicators re-read.
+// An event that falls on the end of a period (a time event there, a step
+// event of its last step), and the event mode initialisation ends in, are
+// handled at the start of the next period instead, after that period's
+// inputs are set (in event mode): as a compiled plant samples its inputs at
+// the start of its step, and as its record at a period's end holds the values
+// before that sample (docs/fmi.md "Model Exchange: solver and events").
 #pragma once
 
 #include <cstddef>
@@ -35,8 +41,8 @@ class MeIntegrator {
   using State = std::vector<double>;
   MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method, double event_tolerance_s);
 
-  // Right after exitInitializationMode (the FMU is in event mode): the event
-  // iteration, continuous-time mode, states and indicators read.
+  // Right after exitInitializationMode (the FMU is in event mode): the states
+  // read; the event iteration waits for the first advance.
   void start(double t);
   // Integrates from the present time to t_end, handling every event on the way.
   void advance(double t_end);
@@ -52,6 +58,8 @@ class MeIntegrator {
   [[nodiscard]] State& x() noexcept { return x_; }
   [[nodiscard]] double time() const noexcept { return t_; }
   [[nodiscard]] std::int64_t events() const noexcept { return events_; }
+  // The FMU is in event mode, its event iteration waiting for the next advance.
+  [[nodiscard]] bool pending() const noexcept { return pending_; }
 
  private:
   void step_from(const State& from, State& to, double t, double h);
@@ -59,6 +67,7 @@ class MeIntegrator {
   [[nodiscard]] bool crossed(const State& before, const State& after) const noexcept;
   double locate(double t, double h, State& x_event);
   void handle_event();
+  void settle_pending();
   void event_iteration();
   [[noreturn]] void terminated() const;
 
@@ -68,6 +77,7 @@ class MeIntegrator {
   double t_ = 0.0;
   State x_, x0_, x1_, z_, z1_, zm_, xm_;
   bool next_defined_ = false;
+  bool pending_ = false;
   double next_time_ = 0.0;
   std::int64_t events_ = 0;
 };

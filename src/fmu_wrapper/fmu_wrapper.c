@@ -230,7 +230,7 @@ static void write_value(Wrapper* w, uint32_t ref, double v) {
 }
 
 static Status refs_ok(Wrapper* w, const uint32_t* vr, size_t n) {
-  const uint32_t last = w->n_refs + (w->me ? w->n_states : 0);
+  const uint32_t last = w->n_refs + w->n_states;
   for (size_t i = 0; i < n; ++i) {
     if (vr[i] > last) {
       say(w, "a value reference this FMU does not declare");
@@ -267,6 +267,13 @@ static Status settle(Wrapper* w) {
 
 static Status get_doubles(Wrapper* w, const uint32_t* vr, size_t n, double* out) {
   if (refs_ok(w, vr, n) != S_OK || settle(w) != S_OK) return S_ERROR;
+  /* Co-Simulation declares the derivatives too (one model description for
+   * both interfaces): they are computed when asked for. */
+  for (size_t i = 0; !w->me && i < n; ++i) {
+    if (vr[i] <= w->n_refs) continue;
+    if (w->abi->derivatives(w->plant, w->time, w->dx) != CADMUS_PLANT_OK) return fail(w, "the derivatives failed");
+    break;
+  }
   for (size_t i = 0; i < n; ++i) out[i] = read_value(w, vr[i]);
   return S_OK;
 }

@@ -1,8 +1,11 @@
 // Exported plants imported back: the three thesis plants (spindle, CNC
 // machine, antenna) written as FMUs by export_fmu, FMI 2.0 and 3.0, run by
-// Cadmus's importer through Model Exchange and Co-Simulation, against the same
-// plant run natively. The FMU runs the very compiled plant, so the results
-// agree to rounding (the solver's bound is not even needed).
+// Cadmus's importer through Co-Simulation and, where the FMU offers it, Model
+// Exchange, against the same plant run natively. Co-Simulation runs the very
+// compiled plant; Model Exchange has the importer's RK4 at the plant's period
+// integrate the plant's own derivatives, the same recurrence as the plant's
+// RK4, so both agree with the native run to rounding, inputs changed during
+// the run included.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cadmus/error.hpp"
 #include "cadmus/fmi/export_fmu.hpp"
 #include "cadmus/fmi/fmu_plant.hpp"
 #include "cadmus/plantdef/plant_file.hpp"
@@ -35,22 +39,54 @@ INSTANTIATE_TEST_SUITE_P(Fmi, Export, ::testing::Values(2, 3), [](const auto& in
   return "fmi" + std::to_string(info.param);
 });
 
+// Every variable of `fmu` against `native`'s. Under Model Exchange the event
+// at a period's end is handled at the start of the next, after its inputs are
+// set, so the variables pre_solve sets are the native record's too.
+int compare_all(Plant& native, Plant& fmu, const std::string& what) {
+  int compared = 0;
+  for (std::size_t i = 0; i < native.variables().size(); ++i) {
+    const auto& v = native.variables()[i];
+    for (std::size_t e = 0; e < v.length; ++e) {
+      const std::string name = v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]";
+      const double want = native.handle(i, e).get();
+      const double got = fmu.handle(name).get();
+      EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::abs(want))) << what << " " << name;
+      ++compared;
+    }
+  }
+  return compared;
+}
+
 TEST_P(Export, ThesisPlantsExportedAndImportedBackMatchTheNativeRun) {
-  const Case cases[] = {
-      {"scenarios/spindle/spindle_ode.yaml", {{"torque_command", 10.0}, {"load_torque", 1.0}}, 1000},
-      {"scenarios/cnc/cnc_3axis_backlash.yaml", {{"torque_x", 2.0}, {"torque_y", -3.0}, {"torque_z", 4.0}}, 500},
-      {"scenarios/antenna/antenna.yaml", {}, 500},
+  struct Expected {
+    Case c;
+    const char* co_simulation_only;  // what export_fmu says, "" for both interfaces
+  };
+  const Expected cases[] = {
+      {{"scenarios/spindle/spindle_ode.yaml", {{"torque_command", 10.0}, {"load_torque", 1.0}}, 1000}, ""},
+      {{"scenarios/cnc/cnc_3axis_backlash.yaml", {{"torque_x", 2.0}, {"torque_y", -3.0}, {"torque_z", 4.0}}, 500},
+       ""},
+      {{"scenarios/antenna/antenna.yaml", {}, 500}, "model 'azimuth' is called by the derivatives"},
   };
   const fs::path dir = fs::path(CADMUS_BINARY_DIR) / "tests" / "exported";
   fs::create_directories(dir);
-  for (const auto& c : cases) {
+  for (const auto& [c, only] : cases) {
     const fs::path file = fs::path(CADMUS_SOURCE_DIR) / c.file;
     const fs::path out = dir / (file.stem().string() + "_fmi" + std::to_string(GetParam()) + ".fmu");
-    cadmus::fmi::export_fmu(file, out, GetParam());
-    auto native = Plant::load(cadmus::plant::build_file(file).shared_object);
+    const std::string said = cadmus::fmi::export_fmu(file, out, GetParam());
+    const bool me = std::string(only).empty();
+    if (me) EXPECT_EQ(said, "") << c.file;
+    else EXPECT_NE(said.find(std::string("Co-Simulation only, no Model Exchange: ") + only), std::string::npos) << said;
+    const auto shared_object = cadmus::plant::build_file(file).shared_object;
+    auto native = Plant::load(shared_object);
     for (const char* interface : {"model_exchange", "co_simulation"}) {
       cadmus::fmi::FmuOptions o;
       o.interface = interface;
+      const bool model_exchange = std::string(interface) == "model_exchange";
+      if (model_exchange && !me) {
+        EXPECT_THROW(cadmus::fmi::load_fmu(out, o), cadmus::Error) << c.file;
+        continue;
+      }
       auto fmu = cadmus::fmi::load_fmu(out, o);
       native.reset();
       EXPECT_EQ(fmu.sample_time_s(), native.sample_time_s()) << c.file;
@@ -61,19 +97,16 @@ TEST_P(Export, ThesisPlantsExportedAndImportedBackMatchTheNativeRun) {
       for (int k = 0; k < c.steps; ++k) {
         native.step_checked();
         fmu.step_checked();
-      }
-      int compared = 0;
-      for (std::size_t i = 0; i < native.variables().size(); ++i) {
-        const auto& v = native.variables()[i];
-        for (std::size_t e = 0; e < v.length; ++e) {
-          const std::string name = v.length == 1 ? v.name : v.name + "[" + std::to_string(e) + "]";
-          const double want = native.handle(i, e).get();
-          const double got = fmu.handle(name).get();
-          EXPECT_NEAR(got, want, 1e-12 * std::max(1.0, std::abs(want))) << c.file << " " << interface << " " << name;
-          ++compared;
+        // The command changes at a sampling instant: pre_solve must take it
+        // there, natively and in the FMU alike.
+        if (k == c.steps / 2) {
+          for (const auto& [name, value] : c.inputs) {
+            native.handle(name).set(0.5 * value);
+            fmu.handle(name).set(0.5 * value);
+          }
         }
       }
-      EXPECT_GT(compared, 3) << c.file;
+      EXPECT_GT(compare_all(native, fmu, std::string(c.file) + " " + interface), 3);
     }
   }
 }
