@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include <fmt/core.h>
+
 #include "cadmus/error.hpp"
 
 namespace cadmus::fmi {
@@ -70,17 +72,48 @@ fs::path private_folder() {
   return pattern;
 }
 
-void write_entry(zip_t* z, zip_int64_t index, const std::string& name, const fs::path& target,
-                 const fs::path& fmu) {
+std::string bytes_text(std::uint64_t n) { return fmt::format("{} bytes", n); }
+
+[[noreturn]] void too_big(const fs::path& fmu, const std::string& name, const std::string& why) {
+  throw Error(ErrorCode::validation, fmu.string() + ": archive entry '" + name + "' " + why +
+                                         " (a zip bomb?); the FMU is refused");
+}
+
+// The entry's declared uncompressed size, refused past the limit for one entry.
+std::uint64_t declared_size(zip_t* z, zip_int64_t index, const std::string& name, const fs::path& fmu,
+                            const ExtractLimits& limits) {
+  zip_stat_t st;
+  zip_stat_init(&st);
+  if (zip_stat_index(z, static_cast<zip_uint64_t>(index), 0, &st) != 0 || !(st.valid & ZIP_STAT_SIZE)) {
+    throw Error(ErrorCode::parse, fmu.string() + ": archive entry '" + name + "' declares no size");
+  }
+  if (st.size > limits.entry_bytes) {
+    too_big(fmu, name, "would unpack to " + bytes_text(st.size) + ", more than the limit of " +
+                           bytes_text(limits.entry_bytes) + " for one entry; nothing was extracted");
+  }
+  return st.size;
+}
+
+// Writes the entry, counting its bytes: more than it declared is refused
+// (a header that lies about the size), whatever the stream says.
+void write_entry(zip_t* z, zip_int64_t index, const std::string& name, std::uint64_t declared,
+                 const fs::path& target, const fs::path& fmu) {
   std::unique_ptr<zip_file_t, FileCloser> in(zip_fopen_index(z, static_cast<zip_uint64_t>(index), 0));
   if (!in) throw Error(ErrorCode::io, fmu.string() + ": cannot read entry '" + name + "': " + zip_strerror(z));
   fs::create_directories(target.parent_path());
   std::ofstream out(target, std::ios::binary);
   std::vector<char> buffer(1 << 16);
+  std::uint64_t written = 0;
   for (;;) {
     const zip_int64_t n = zip_fread(in.get(), buffer.data(), buffer.size());
-    if (n < 0) throw Error(ErrorCode::io, fmu.string() + ": entry '" + name + "' is damaged");
+    if (n < 0) {
+      throw Error(ErrorCode::io, fmu.string() + ": entry '" + name + "' is damaged: " + zip_file_strerror(in.get()));
+    }
     if (n == 0) break;
+    written += static_cast<std::uint64_t>(n);
+    if (written > declared) {
+      too_big(fmu, name, "unpacks to more than the " + bytes_text(declared) + " its header declares");
+    }
     out.write(buffer.data(), n);
   }
   if (!out) throw Error(ErrorCode::io, "cannot write " + target.string() + " from " + fmu.string());
@@ -88,16 +121,24 @@ void write_entry(zip_t* z, zip_int64_t index, const std::string& name, const fs:
 
 }  // namespace
 
-ExtractedFmu extract_fmu(const fs::path& fmu) {
+ExtractedFmu extract_fmu(const fs::path& fmu, const ExtractLimits& limits) {
   const Zip z = open_zip(fmu);
   const zip_int64_t count = zip_get_num_entries(z.get(), 0);
   std::vector<std::string> names;
+  std::vector<std::uint64_t> sizes;
+  std::uint64_t total = 0;
   for (zip_int64_t i = 0; i < count; ++i) {
     const char* raw = zip_get_name(z.get(), static_cast<zip_uint64_t>(i), 0);
     std::string name = raw ? raw : "";
     if (const auto why = unsafe_entry_reason(name); !why.empty()) {
       throw Error(ErrorCode::validation, fmu.string() + ": archive entry '" + name + "' has " + why +
                                              "; the FMU is refused and nothing was extracted");
+    }
+    sizes.push_back(declared_size(z.get(), i, name, fmu, limits));
+    total += sizes.back();
+    if (total > limits.total_bytes) {
+      too_big(fmu, name, "brings the archive's unpacked size to " + bytes_text(total) + ", more than the limit of " +
+                             bytes_text(limits.total_bytes) + " for an FMU; nothing was extracted");
     }
     names.push_back(std::move(name));
   }
@@ -107,7 +148,7 @@ ExtractedFmu extract_fmu(const fs::path& fmu) {
     if (name.back() == '/') {
       fs::create_directories(out.root() / name);
     } else {
-      write_entry(z.get(), i, name, out.root() / name, fmu);
+      write_entry(z.get(), i, name, sizes[static_cast<std::size_t>(i)], out.root() / name, fmu);
     }
   }
   return out;

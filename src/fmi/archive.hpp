@@ -3,8 +3,12 @@
 // an archive with one entry that leaves the folder (../, an absolute path) is
 // refused whole and nothing of it is extracted (FMI 2.0 section 1.3 and
 // FMI 3.0 section 2.5: an FMU is a zip file with paths relative to its root).
+// The sizes are bounded too (a zip bomb would fill the disk): every entry's
+// declared uncompressed size is checked before anything is written, and the
+// bytes are counted while they are, against the declared size.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -33,8 +37,16 @@ class ExtractedFmu {
 // or empty.
 std::string unsafe_entry_reason(const std::string& name);
 
+// How much an FMU may unpack to (docs/fmi.md "Log and errors"): generous for
+// binaries and resource tables, far below a full disk.
+struct ExtractLimits {
+  std::uint64_t entry_bytes = std::uint64_t{1} << 30;  // 1 GiB for one entry
+  std::uint64_t total_bytes = std::uint64_t{2} << 30;  // 2 GiB for the whole archive
+};
+
 // Throws cadmus::Error naming the file: not a zip archive (parse), an unsafe
-// entry (validation), a read or write failure (io).
-ExtractedFmu extract_fmu(const std::filesystem::path& fmu);
+// entry or one past the limits (validation, naming the entry), a read or write
+// failure (io).
+ExtractedFmu extract_fmu(const std::filesystem::path& fmu, const ExtractLimits& limits = {});
 
 }  // namespace cadmus::fmi

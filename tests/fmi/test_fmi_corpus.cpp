@@ -56,6 +56,11 @@ TEST(FmuCorpus, EachMalformedFmuIsRefusedNamingTheFileAndTheFault) {
       {"bad_traversal.fmu", ErrorCode::validation,
        "archive entry '../cadmus_fmu_traversal_probe.txt' has a '..' component that leaves the extraction folder"},
       {"bad_absolute.fmu", ErrorCode::validation, "archive entry '/tmp/cadmus_fmu_absolute_probe.txt' has an absolute path"},
+      {"bad_zip_bomb.fmu", ErrorCode::validation,
+       "archive entry 'resources/big.bin' would unpack to 3221225472 bytes, more than the limit of 1073741824 bytes "
+       "for one entry (a zip bomb?)"},
+      {"bad_zip_lying_size.fmu", ErrorCode::validation,
+       "archive entry 'resources/big.bin' unpacks to more than the 1000 bytes its header declares"},
       {"bad_instantiate.fmu", ErrorCode::load,
        "fmi3InstantiateModelExchange failed: this model refuses to be instantiated (a test of the error path)"},
       {"bad_string_input_fmi2.fmu", ErrorCode::validation, "'label' is a String input"},
@@ -89,6 +94,32 @@ TEST(FmuCorpus, AnArchiveThatLeavesItsFolderExtractsNothingAnywhere) {
   EXPECT_THROW((void)cadmus::fmi::load_fmu(fmus / "bad_absolute.fmu"), cadmus::Error);
   EXPECT_FALSE(fs::exists(outside));
   EXPECT_FALSE(fs::exists(absolute));
+}
+
+// The limits on what an archive unpacks to, with limits small enough to reach
+// with the test FMU: one entry past the entry limit, or all of them past the
+// total, is refused before a byte is written, naming the file and the entry.
+TEST(FmuCorpus, AnArchivePastTheSizeLimitsIsRefusedBeforeExtraction) {
+  private_temp("limits");
+  const int before = unpacked_folders();
+  const fs::path file = fmus / "linear_fmi2.fmu";
+  const auto whole = cadmus::fmi::extract_fmu(file);
+  const auto binary = fs::file_size(whole.root() / "binaries/linux64/linear.so");
+  const auto xml = fs::file_size(whole.root() / "modelDescription.xml");
+  for (const cadmus::fmi::ExtractLimits limits : {cadmus::fmi::ExtractLimits{binary - 1, binary + xml},
+                                                  cadmus::fmi::ExtractLimits{binary, binary + xml - 1}}) {
+    try {
+      (void)cadmus::fmi::extract_fmu(file, limits);
+      ADD_FAILURE() << "extracted past the limits " << limits.entry_bytes << ", " << limits.total_bytes;
+    } catch (const cadmus::Error& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(e.code(), ErrorCode::validation) << what;
+      EXPECT_NE(what.find(file.string() + ": archive entry '"), std::string::npos) << what;
+      EXPECT_NE(what.find("nothing was extracted"), std::string::npos) << what;
+    }
+  }
+  EXPECT_NO_THROW((void)cadmus::fmi::extract_fmu(file, {binary, binary + xml})) << "exactly at the limits";
+  EXPECT_EQ(unpacked_folders(), before + 1) << "only `whole` is left while it lives";
 }
 
 TEST(FmuCorpus, EntryNamesAreJudgedBeforeExtraction) {
