@@ -115,6 +115,8 @@ class Fmi2Calls final : public FmuCalls {
   // FMI 2 has no 64-bit integers: the model description reader never files one.
   void get_int64s(std::span<const std::uint32_t>, double*) override {}
   void set_int64s(std::span<const std::uint32_t>, const double*) override {}
+  void get_narrow(ValueType, std::span<const std::uint32_t>, void*) override {}  // FMI 3 types only
+  void set_narrow(ValueType, std::span<const std::uint32_t>, const void*) override {}
 
   void enter_event_mode() override { check(enter_event_(c_), "fmi2EnterEventMode"); }
   EventUpdate update_discrete_states() override {

@@ -1,15 +1,38 @@
 // FmuCalls over the FMI 3.0 C API (FMI 3.0 chapters 2 to 4). Booleans are C
 // bools in FMI 3 and int32 in Cadmus's storage: converted through a buffer.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <string>
 #include <memory>
 #include <vector>
 
 #include "call_support.hpp"
 #include "fmi3_api.h"
+#include "narrow_types.hpp"
 
 namespace cadmus::fmi {
 namespace {
+
+// fmi3GetFloat32 .. fmi3SetUInt64: the same signature over the type's C type.
+template <class T>
+using Getter = fmi3Status(fmi3Instance, const fmi3ValueReference[], size_t, T[], size_t);
+template <class T>
+using Setter = fmi3Status(fmi3Instance, const fmi3ValueReference[], size_t, const T[], size_t);
+
+// Calls `f` with the C type of `t` (held_narrow).
+template <class F>
+fmi3Status with_type(ValueType t, F&& f) {
+  switch (t) {
+    case ValueType::float32: return f(float{});
+    case ValueType::int8: return f(std::int8_t{});
+    case ValueType::uint8: return f(std::uint8_t{});
+    case ValueType::int16: return f(std::int16_t{});
+    case ValueType::uint16: return f(std::uint16_t{});
+    case ValueType::uint32: return f(std::uint32_t{});
+    default: return f(std::uint64_t{});
+  }
+}
 
 void fmi3_logger(fmi3InstanceEnvironment environment, fmi3Status status, fmi3String category, fmi3String message) {
   static const char* const names[] = {"ok", "warning", "discard", "error", "fatal"};
@@ -36,6 +59,15 @@ class Fmi3Calls final : public FmuCalls {
     if (wide) {
       get_int64_ = resolve<fmi3GetInt64TYPE>(lib, "fmi3GetInt64", setup, "an Int64 or Enumeration variable");
       set_int64_ = resolve<fmi3SetInt64TYPE>(lib, "fmi3SetInt64", setup, "an Int64 or Enumeration variable");
+    }
+    for (const auto& v : md.variables) {
+      const auto i = static_cast<std::size_t>(v.type);
+      if (!held_narrow(v.type) || !v.left_out.empty() || get_narrow_[i]) continue;
+      get_names_[i] = std::string("fmi3Get") + fmi3_name(v.type);
+      set_names_[i] = std::string("fmi3Set") + fmi3_name(v.type);
+      const std::string why = std::string("a ") + fmi3_name(v.type) + " variable";
+      get_narrow_[i] = resolve<void>(lib, get_names_[i].c_str(), setup, why.c_str());
+      set_narrow_[i] = resolve<void>(lib, set_names_[i].c_str(), setup, why.c_str());
     }
     if (setup.kind == InterfaceKind::model_exchange) {
       const char* me = "Model Exchange";
@@ -124,6 +156,25 @@ class Fmi3Calls final : public FmuCalls {
     check(set_int64_(instance_, vr.data(), vr.size(), wide_.data(), vr.size()), "fmi3SetInt64");
   }
 
+  void get_narrow(ValueType t, std::span<const std::uint32_t> vr, void* out) override {
+    if (vr.empty()) return;
+    const auto i = static_cast<std::size_t>(t);
+    check(with_type(t, [&]<class T>(T) {
+            return reinterpret_cast<Getter<T>*>(get_narrow_[i])(instance_, vr.data(), vr.size(), static_cast<T*>(out),
+                                                                vr.size());
+          }),
+          get_names_[i].c_str());
+  }
+  void set_narrow(ValueType t, std::span<const std::uint32_t> vr, const void* in) override {
+    if (vr.empty()) return;
+    const auto i = static_cast<std::size_t>(t);
+    check(with_type(t, [&]<class T>(T) {
+            return reinterpret_cast<Setter<T>*>(set_narrow_[i])(instance_, vr.data(), vr.size(),
+                                                                static_cast<const T*>(in), vr.size());
+          }),
+          set_names_[i].c_str());
+  }
+
   void enter_event_mode() override { check(enter_event_(instance_), "fmi3EnterEventMode"); }
   EventUpdate update_discrete_states() override {
     fmi3Boolean more = false, stop = false, nominals = false, values = false, defined = false;
@@ -190,6 +241,8 @@ class Fmi3Calls final : public FmuCalls {
   fmi3GetInt64TYPE* get_int64_ = nullptr;
   fmi3SetInt64TYPE* set_int64_ = nullptr;
   std::vector<fmi3Int64> wide_;
+  std::array<void*, value_type_count> get_narrow_{}, set_narrow_{};  // per held_narrow type
+  std::array<std::string, value_type_count> get_names_, set_names_;
   fmi3EnterEventModeTYPE* enter_event_ = nullptr;
   fmi3UpdateDiscreteStatesTYPE* update_discrete_ = nullptr;
   fmi3EnterContinuousTimeModeTYPE* enter_continuous_ = nullptr;

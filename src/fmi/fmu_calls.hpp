@@ -52,6 +52,10 @@ class FmuCalls {
   // FMI 3 Int64 and Enumeration values, converted from and to doubles.
   virtual void get_int64s(std::span<const std::uint32_t> vr, double* out) = 0;
   virtual void set_int64s(std::span<const std::uint32_t> vr, const double* in) = 0;
+  // FMI 3 Float32, Int8, UInt8, Int16, UInt16, UInt32, UInt64 (held_narrow):
+  // arrays of the type's own C type.
+  virtual void get_narrow(ValueType type, std::span<const std::uint32_t> vr, void* out) = 0;
+  virtual void set_narrow(ValueType type, std::span<const std::uint32_t> vr, const void* in) = 0;
 
   // Model Exchange.
   virtual void enter_event_mode() = 0;

@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "cadmus/error.hpp"
+#include "narrow_types.hpp"
 
 namespace cadmus::fmi {
 
@@ -15,10 +16,13 @@ FmuInstance::FmuInstance(FmuModel& model) : model_(model) {
   const auto& m = model.map;
   reals_ = m.real_start;
   ints_ = m.int_start;
+  narrow_ = m.narrow_start;
   shadow_reals_ = reals_;
   shadow_ints_ = ints_;
+  shadow_narrow_ = narrow_;
   scratch_reals_.resize(reals_.size());
   scratch_ints_.resize(ints_.size());
+  scratch_narrow_.resize(narrow_.size());
   previous_.resize(m.state_slots.size());
   log_.instance = model.options.instance.empty() ? model.md.model_name : model.options.instance;
   FmuSetup setup{model.fmu_name, model.so, model.files.root() / "resources", model.kind, model.options.logging, &log_};
@@ -33,6 +37,13 @@ FmuInstance::FmuInstance(FmuModel& model) : model_(model) {
 
 void FmuInstance::set(const RefList& list, ValueType type) {
   if (list.vr.empty()) return;
+  if (held_narrow(type)) {  // packed as an array of the type for the call
+    const std::size_t size = size_of(type);
+    auto* packed = reinterpret_cast<unsigned char*>(scratch_narrow_.data());
+    for (std::size_t i = 0; i < list.slot.size(); ++i) std::memcpy(packed + i * size, &narrow_[list.slot[i]], size);
+    calls_->set_narrow(type, list.vr, packed);
+    return;
+  }
   if (held_as_double(type)) {
     for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_reals_[i] = reals_[list.slot[i]];
     if (type == ValueType::real) calls_->set_reals(list.vr, scratch_reals_.data());
@@ -45,14 +56,18 @@ void FmuInstance::set(const RefList& list, ValueType type) {
 }
 
 void FmuInstance::set_all(Typed& typed) {
-  set(typed.real, ValueType::real);
-  set(typed.integer, ValueType::integer);
-  set(typed.boolean, ValueType::boolean);
-  set(typed.int64, ValueType::int64);
+  for (int t = 0; t < value_type_count; ++t) set(typed.of(static_cast<ValueType>(t)), static_cast<ValueType>(t));
 }
 
 void FmuInstance::get(const RefList& list, ValueType type) {
   if (list.vr.empty()) return;
+  if (held_narrow(type)) {
+    const std::size_t size = size_of(type);
+    auto* packed = reinterpret_cast<unsigned char*>(scratch_narrow_.data());
+    calls_->get_narrow(type, list.vr, packed);
+    for (std::size_t i = 0; i < list.slot.size(); ++i) std::memcpy(&narrow_[list.slot[i]], packed + i * size, size);
+    return;
+  }
   if (held_as_double(type)) {
     if (type == ValueType::real) calls_->get_reals(list.vr, scratch_reals_.data());
     else calls_->get_int64s(list.vr, scratch_reals_.data());
@@ -64,26 +79,31 @@ void FmuInstance::get(const RefList& list, ValueType type) {
   for (std::size_t i = 0; i < list.slot.size(); ++i) ints_[list.slot[i]] = scratch_ints_[i];
 }
 
+// Whether the value in `slot` of storage for `type` differs from its shadow
+// (bit for bit: a NaN set again is no change).
+bool FmuInstance::differs(ValueType type, std::size_t slot) const noexcept {
+  if (held_as_double(type)) return std::memcmp(&reals_[slot], &shadow_reals_[slot], sizeof(double)) != 0;
+  if (held_narrow(type)) return narrow_[slot] != shadow_narrow_[slot];
+  return ints_[slot] != shadow_ints_[slot];
+}
+
 bool FmuInstance::changed(const Typed& typed) const {
-  for (const auto* list : {&typed.real, &typed.int64}) {
-    for (const auto s : list->slot) {
-      if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) return true;
-    }
-  }
-  for (const auto* list : {&typed.integer, &typed.boolean}) {
-    for (const auto s : list->slot) {
-      if (ints_[s] != shadow_ints_[s]) return true;
+  for (int t = 0; t < value_type_count; ++t) {
+    for (const auto s : typed.of(static_cast<ValueType>(t)).slot) {
+      if (differs(static_cast<ValueType>(t), s)) return true;
     }
   }
   return false;
 }
 
 void FmuInstance::remember(const Typed& typed) {
-  for (const auto* list : {&typed.real, &typed.int64}) {
-    for (const auto s : list->slot) shadow_reals_[s] = reals_[s];
-  }
-  for (const auto* list : {&typed.integer, &typed.boolean}) {
-    for (const auto s : list->slot) shadow_ints_[s] = ints_[s];
+  for (int t = 0; t < value_type_count; ++t) {
+    const auto type = static_cast<ValueType>(t);
+    for (const auto s : typed.of(type).slot) {
+      if (held_as_double(type)) shadow_reals_[s] = reals_[s];
+      else if (held_narrow(type)) shadow_narrow_[s] = narrow_[s];
+      else shadow_ints_[s] = ints_[s];
+    }
   }
 }
 
@@ -91,24 +111,10 @@ void FmuInstance::remember(const Typed& typed) {
 // 2.2.7, FMI 3.0 section 2.4.7.4): a change afterwards is refused, not dropped.
 void FmuInstance::refuse_fixed_changes() const {
   const auto& f = model_.map.fixed;
-  std::size_t slot = 0;
-  ValueType type = ValueType::real;
-  bool differs = false;
-  for (const auto* list : {&f.real, &f.int64}) {
-    for (const auto s : list->slot) {
-      if (!differs && std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) slot = s, differs = true;
-    }
-  }
-  for (const auto* list : {&f.integer, &f.boolean}) {
-    for (const auto s : list->slot) {
-      if (!differs && ints_[s] != shadow_ints_[s]) slot = s, differs = true, type = ValueType::integer;
-    }
-  }
-  if (!differs) return;
   for (const auto& v : model_.map.variables) {
-    if (v.kind != plant::Kind::parameter || v.slot != slot || held_as_double(v.type) != (type == ValueType::real)) {
-      continue;
-    }
+    if (v.kind != plant::Kind::parameter) continue;
+    const auto& slots = f.of(v.type).slot;
+    if (std::find(slots.begin(), slots.end(), v.slot) == slots.end() || !differs(v.type, v.slot)) continue;
     throw Error(ErrorCode::validation,
                 fmt::format("parameter '{}' of the FMU is fixed: it takes a value before the run only "
                             "(the scenario's parameters or --set), not during it",
@@ -141,10 +147,7 @@ void FmuInstance::push_values() {
 
 void FmuInstance::read_values() {
   auto& m = model_.map;
-  get(m.read.real, ValueType::real);
-  get(m.read.integer, ValueType::integer);
-  get(m.read.boolean, ValueType::boolean);
-  get(m.read.int64, ValueType::int64);
+  for (int t = 0; t < value_type_count; ++t) get(m.read.of(static_cast<ValueType>(t)), static_cast<ValueType>(t));
   if (me_) {
     const auto& x = me_->x();
     for (std::size_t i = 0; i < x.size(); ++i) reals_[m.state_slots[i]] = x[i];
@@ -157,12 +160,16 @@ void FmuInstance::initialise() {
   set_all(m.tunable);
   set_all(m.discrete_inputs);
   set(m.continuous_inputs, ValueType::real);
-  calls_->now_s = 0.0;
-  calls_->enter_initialization(0.0);
+  // The FMU's clock starts at its DefaultExperiment startTime; the run's, as
+  // every plant's, at 0 (docs/fmi.md "Start time").
+  const double t0 = model_.md.default_start_s;
+  calls_->now_s = t0;
+  calls_->enter_initialization(t0);
   calls_->exit_initialization();
-  if (me_) me_->start(0.0);
+  if (me_) me_->start(t0);
   shadow_reals_ = reals_;
   shadow_ints_ = ints_;
+  shadow_narrow_ = narrow_;
   step_index_ = 0;
   read_values();
   if (me_) std::copy(me_->x().begin(), me_->x().end(), previous_.begin());
@@ -182,12 +189,13 @@ void FmuInstance::step() {
   const double h = model_.abi.sample_time_s;
   const int n = static_cast<int>(model_.abi.substeps);
   const auto k = static_cast<double>(step_index_);
+  const double t0 = model_.md.default_start_s;
   if (me_) {
     std::copy(me_->x().begin(), me_->x().end(), previous_.begin());
-    for (int j = 1; j <= n; ++j) me_->advance((k * n + j) * h / n);
+    for (int j = 1; j <= n; ++j) me_->advance(t0 + (k * n + j) * h / n);
   } else {
     for (int j = 0; j < n; ++j) {
-      const double t = (k * n + j) * h / n;
+      const double t = t0 + (k * n + j) * h / n;
       calls_->now_s = t;
       if (!calls_->do_step(t, h / n)) {
         throw Error(ErrorCode::model_refused,
@@ -223,6 +231,7 @@ std::int32_t FmuInstance::non_finite_state() const noexcept {
 
 void* FmuInstance::address(std::uint32_t variable) noexcept {
   const auto& v = model_.map.variables[variable];
+  if (held_narrow(v.type)) return &narrow_[v.slot];
   return held_as_double(v.type) ? static_cast<void*>(&reals_[v.slot]) : static_cast<void*>(&ints_[v.slot]);
 }
 

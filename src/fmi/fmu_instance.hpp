@@ -33,6 +33,7 @@ class FmuInstance {
   void set(const RefList& list, ValueType type);
   void set_all(Typed& typed);
   void get(const RefList& list, ValueType type);
+  [[nodiscard]] bool differs(ValueType type, std::size_t slot) const noexcept;
   [[nodiscard]] bool changed(const Typed& typed) const;
   void remember(const Typed& typed);
   void push_values();
@@ -46,6 +47,7 @@ class FmuInstance {
   std::optional<MeIntegrator> me_;
   std::vector<double> reals_, shadow_reals_, scratch_reals_, previous_;
   std::vector<std::int32_t> ints_, shadow_ints_, scratch_ints_;
+  std::vector<std::uint64_t> narrow_, shadow_narrow_, scratch_narrow_;  // narrow_types.hpp
   std::int64_t step_index_ = 0;
 };
 

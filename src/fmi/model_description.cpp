@@ -14,6 +14,7 @@
 #include <fmt/core.h>
 
 #include "cadmus/error.hpp"
+#include "narrow_types.hpp"
 
 namespace cadmus::fmi {
 namespace {
@@ -87,7 +88,8 @@ Causality causality_of(const Reader& r, const pugi::xml_node& n, int version) {
 }
 
 Variability variability_of(const Reader& r, const pugi::xml_node& n, ValueType type) {
-  const char* fallback = type == ValueType::real ? "continuous" : "discrete";
+  const bool floating = type == ValueType::real || type == ValueType::float32;
+  const char* fallback = floating ? "continuous" : "discrete";
   const std::string v = n.attribute("variability") ? n.attribute("variability").value() : fallback;
   if (v == "constant") return Variability::constant;
   if (v == "fixed") return Variability::fixed;
@@ -112,6 +114,12 @@ void typed_attributes(const Reader& r, const pugi::xml_node& n, const std::map<s
   v.start = r.start(n, v.type);
   if (v.start && (*v.start < v.min || *v.start > v.max)) {
     r.fail(n, fmt::format("'{}': start {:g} is outside its range [{:g}, {:g}]", v.name, *v.start, v.min, v.max));
+  }
+  // The storage a narrow type is held in bounds it too (UInt8 start="300").
+  const auto [lo, hi] = plant::storage_range(plant_type(v.type));
+  if (held_narrow(v.type) && v.start && (*v.start < lo || *v.start > hi)) {
+    r.fail(n, fmt::format("'{}': start {:g} is outside what a {} holds [{:g}, {:g}]", v.name, *v.start,
+                          fmi3_name(v.type), lo, hi));
   }
 }
 
@@ -201,24 +209,19 @@ void read_fmi2(const Reader& r, const pugi::xml_node& root, ModelDescription& md
 
 // ---- FMI 3.0 ---------------------------------------------------------------
 
-const char* unsupported_fmi3_type(const std::string& element) {
-  static const char* const names[] = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32", "UInt64"};
-  for (const char* n : names) {
-    if (element == n) return n;
-  }
-  return nullptr;
-}
-
 void refuse_fmi3_features(const Reader& r, const pugi::xml_node& n) {
   const std::string element = n.name();
   const std::string name = n.attribute("name").value();
   if (element == "Clock") r.fail(n, fmt::format("'{}' is a Clock: FMI 3 clocks are not supported", name));
-  if (const char* t = unsupported_fmi3_type(element)) {
-    r.fail(n, fmt::format("'{}' is of type {}: Cadmus reads Float64, Int32, Int64, Enumeration and Boolean "
-                          "variables of FMI 3", name, t));
-  }
   if (n.child("Dimension")) r.fail(n, fmt::format("'{}' is an array: FMI 3 arrays are not supported", name));
   if (n.attribute("clocks")) r.fail(n, fmt::format("'{}' is clocked: FMI 3 clocks are not supported", name));
+}
+
+std::optional<ValueType> fmi3_type(const std::string& element) {
+  for (int i = 0; i < value_type_count; ++i) {
+    if (element == fmi3_name(static_cast<ValueType>(i))) return static_cast<ValueType>(i);
+  }
+  return std::nullopt;
 }
 
 void read_fmi3(const Reader& r, const pugi::xml_node& root, ModelDescription& md) {
@@ -242,10 +245,8 @@ void read_fmi3(const Reader& r, const pugi::xml_node& root, ModelDescription& md
     if (element == "String" || element == "Binary") {
       leave_out(r, n, element == "String" ? "String" : "Binary", v);
     } else {
-      if (element == "Float64") v.type = ValueType::real;
-      else if (element == "Int32") v.type = ValueType::integer;
-      else if (element == "Boolean") v.type = ValueType::boolean;
-      else if (element == "Int64" || element == "Enumeration") v.type = ValueType::int64;
+      if (element == "Enumeration") v.type = ValueType::int64;
+      else if (const auto t = fmi3_type(element)) v.type = *t;
       else r.fail(n, fmt::format("unknown variable element <{}>", element));
       v.variability = variability_of(r, n, v.type);
       typed_attributes(r, n, types, v);
@@ -307,6 +308,10 @@ ModelDescription read_model_description(const std::filesystem::path& xml, const 
   md.model_name = root.attribute("modelName").value();
   md.description = root.attribute("description").value();
   read_interfaces(root, md);
+  if (const auto de = root.child("DefaultExperiment")) {
+    md.default_start_s = r.optional_number(de, "startTime").value_or(0.0);
+    if (!std::isfinite(md.default_start_s)) r.fail(de, "DefaultExperiment startTime is not a finite number");
+  }
   if (md.fmi_version == 2) read_fmi2(r, root, md);
   else read_fmi3(r, root, md);
   for (const auto s : md.states) md.variables[s].is_state = true;

@@ -17,9 +17,14 @@ namespace cadmus::fmi {
 enum class Causality { parameter, calculated_parameter, input, output, local, independent };
 enum class Variability { constant, fixed, tunable, discrete, continuous };
 // int64: FMI 3 Int64 and Enumeration, held as a double (exact to 2^53).
-enum class ValueType { real, integer, boolean, int64 };
-// Reals and int64s live in the plant's double storage; integers and booleans in int32.
+// float32 to uint64: FMI 3's other numeric types, each held in a Cadmus
+// variable of the same storage type (narrow_types.hpp).
+enum class ValueType { real, integer, boolean, int64, float32, int8, uint8, int16, uint16, uint32, uint64 };
+inline constexpr int value_type_count = 11;
+// Reals and int64s live in the plant's double storage; integers and booleans
+// in int32; the FMI 3 types float32 to uint64 in slots of their own type.
 inline bool held_as_double(ValueType t) { return t == ValueType::real || t == ValueType::int64; }
+inline bool held_narrow(ValueType t) { return t >= ValueType::float32; }
 
 struct ModelVariable {
   std::string name;
@@ -58,6 +63,7 @@ struct ModelDescription {
   std::vector<std::size_t> states;
   std::size_t event_indicators = 0;
   std::optional<double> default_step_s;  // DefaultExperiment stepSize
+  double default_start_s = 0.0;          // DefaultExperiment startTime: the FMU's time at the run's t = 0
   std::optional<double> default_stop_s;
 };
 

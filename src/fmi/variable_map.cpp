@@ -1,6 +1,8 @@
 // FMU variables -> plant variables (variable_map.hpp).
 #include "variable_map.hpp"
 
+#include "narrow_types.hpp"
+
 namespace cadmus::fmi {
 namespace {
 
@@ -53,6 +55,9 @@ VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
     if (held_as_double(v.type)) {
       e.slot = m.reals++;
       m.real_start.push_back(v.start.value_or(0.0));
+    } else if (held_narrow(v.type)) {
+      e.slot = m.narrow++;
+      m.narrow_start.push_back(narrow_slot(v.type, v.start.value_or(0.0)));
     } else {
       e.slot = m.ints++;
       m.int_start.push_back(static_cast<std::int32_t>(v.start.value_or(0.0)));

@@ -1,9 +1,11 @@
 // How an FMU's variables become Cadmus plant variables: kind from causality
 // and variability (docs/fmi.md has the table), storage slots in the plant's
-// own buffers (doubles for reals, int32 for integers and booleans), and the
+// own buffers (doubles for reals, int32 for integers and booleans, a slot of
+// its own type for each of FMI 3's other numeric types), and the
 // value-reference lists each phase of a step sets or gets in one call.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,7 +21,7 @@ struct Exposed {
   plant::Kind kind;
   ValueType type;
   double min, max;
-  std::size_t slot;  // into the reals (held_as_double) or the ints
+  std::size_t slot;  // into the reals (held_as_double), the narrow slots (held_narrow) or the ints
 };
 
 // Value references and the slots their values live in, side by side.
@@ -32,25 +34,19 @@ struct RefList {
   }
 };
 
-// One RefList per storage type.
+// One RefList per value type, indexed by ValueType.
 struct Typed {
-  RefList real, integer, boolean, int64;
-  RefList& of(ValueType t) {
-    switch (t) {
-      case ValueType::real: return real;
-      case ValueType::integer: return integer;
-      case ValueType::boolean: return boolean;
-      case ValueType::int64: break;
-    }
-    return int64;
-  }
+  std::array<RefList, value_type_count> lists;
+  RefList& of(ValueType t) { return lists[static_cast<std::size_t>(t)]; }
+  [[nodiscard]] const RefList& of(ValueType t) const { return lists[static_cast<std::size_t>(t)]; }
 };
 
 struct VariableMap {
   std::vector<Exposed> variables;
-  std::size_t reals = 0, ints = 0;
+  std::size_t reals = 0, ints = 0, narrow = 0;
   std::vector<double> real_start;       // the buffers' first values
   std::vector<std::int32_t> int_start;
+  std::vector<std::uint64_t> narrow_start;
   RefList continuous_inputs;  // reals set in continuous-time mode
   Typed discrete_inputs;      // set in event mode (Model Exchange)
   Typed tunable;              // parameters settable during the run

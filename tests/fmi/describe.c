@@ -4,6 +4,7 @@
  * undeclared-vr (ModelStructure names a variable that does not exist),
  * string and string-input (a String parameter, a String input), int64
  * (FMI 3: an Enumeration parameter and an Int64 output past the table),
+ * narrow (FMI 3: Float32 and the small integer types past the table),
  * start-range (a start value outside its min/max), clock (an FMI 3 clock),
  * array (an FMI 3 array). */
 #include <stdio.h>
@@ -43,13 +44,19 @@ static void range(const VarDef* v, int start_defect) {
   }
 }
 
+/* DefaultExperiment; the "start-time" variant starts the FMU's clock at 0.6 s. */
+static void default_experiment(const char* defect) {
+  printf("  <DefaultExperiment startTime=\"%s\" stepSize=\"%.17g\"/>\n", strcmp(defect, "start-time") == 0 ? "0.6" : "0",
+         DEFAULT_STEP);
+}
+
 static void fmi2(const char* defect) {
   printf("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
   printf("<fmiModelDescription fmiVersion=\"%s\" modelName=\"%s\" guid=\"%s\" numberOfEventIndicators=\"%d\">\n",
          strcmp(defect, "version") == 0 ? "1.5" : "2.0", MODEL_NAME, MODEL_TOKEN, N_INDICATORS);
   if (HAS_ME) printf("  <ModelExchange modelIdentifier=\"%s\"/>\n", MODEL_NAME);
   if (HAS_CS) printf("  <CoSimulation modelIdentifier=\"%s\"/>\n", MODEL_NAME);
-  printf("  <DefaultExperiment startTime=\"0\" stepSize=\"%.17g\"/>\n", DEFAULT_STEP);
+  default_experiment(defect);
   printf("  <ModelVariables>\n");
   int start_defect_done = 0;
   for (int i = 0; i < N_VARS; ++i) {
@@ -84,6 +91,22 @@ static void fmi2(const char* defect) {
   printf("  </ModelStructure>\n</fmiModelDescription>\n");
 }
 
+/* The "narrow" variant (FMI 3): past the table, a tunable parameter and an
+ * output of each of Float32, Int8, UInt8, Int16, UInt16, UInt32 and UInt64,
+ * at references N_VARS + 2 + 2 i and N_VARS + 3 + 2 i; the model copies each
+ * parameter to its output. The starts reach toward each type's limits. */
+static void narrow_variables(void) {
+  static const char* const types[] = {"Float32", "Int8", "UInt8", "Int16", "UInt16", "UInt32", "UInt64"};
+  static const char* const names[] = {"f32", "i8", "u8", "i16", "u16", "u32", "u64"};
+  static const char* const starts[] = {"0.1", "-100", "200", "-30000", "60000", "4000000000", "9007199254740992"};
+  for (int i = 0; i < 7; ++i) {
+    printf("    <%s name=\"%s\" valueReference=\"%d\" causality=\"parameter\" variability=\"tunable\" start=\"%s\"/>\n",
+           types[i], names[i], N_VARS + 2 + 2 * i, starts[i]);
+    printf("    <%s name=\"%s_out\" valueReference=\"%d\" causality=\"output\" variability=\"discrete\"/>\n", types[i],
+           names[i], N_VARS + 3 + 2 * i);
+  }
+}
+
 static void fmi3(const char* defect) {
   printf("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
   printf("<fmiModelDescription fmiVersion=\"%s\" modelName=\"%s\" instantiationToken=\"%s\">\n",
@@ -94,7 +117,7 @@ static void fmi3(const char* defect) {
     printf("  <TypeDefinitions>\n    <EnumerationType name=\"Mode\">\n      <Item name=\"slow\" value=\"1\"/>\n"
            "      <Item name=\"fast\" value=\"2\"/>\n    </EnumerationType>\n  </TypeDefinitions>\n");
   }
-  printf("  <DefaultExperiment startTime=\"0\" stepSize=\"%.17g\"/>\n", DEFAULT_STEP);
+  default_experiment(defect);
   printf("  <ModelVariables>\n");
   int start_defect_done = 0;
   for (int i = 0; i < N_VARS; ++i) {
@@ -120,6 +143,7 @@ static void fmi3(const char* defect) {
     printf("    <Int64 name=\"mode_out\" valueReference=\"%d\" causality=\"output\" variability=\"discrete\"/>\n",
            N_VARS + 1);
   }
+  if (strcmp(defect, "narrow") == 0) narrow_variables();
   if (strcmp(defect, "clock") == 0) printf("    <Clock name=\"tick\" valueReference=\"%d\" causality=\"input\"/>\n", N_VARS);
   if (strcmp(defect, "array") == 0) {
     printf("    <Float64 name=\"taps\" valueReference=\"%d\" causality=\"parameter\" variability=\"fixed\" start=\"0 0\">\n"

@@ -7,6 +7,7 @@
  * logs an error and returns NULL), LEAVE_OUT_DERIVATIVES (no get-derivatives
  * function is exported). */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -330,6 +331,30 @@ EXPORT fmi3Status fmi3SetInt64(fmi3Instance c, const fmi3ValueReference vr[], si
   for (size_t i = 0; i < n; ++i) d[i] = (double)v[i];
   return set_values(c, vr, n, d);
 }
+/* Float32 and the small integer types, over the same double store. */
+#define NARROW_ACCESSORS(NAME, T)                                                                       \
+  EXPORT fmi3Status fmi3Get##NAME(fmi3Instance c, const fmi3ValueReference vr[], size_t n, T v[], size_t nv) { \
+    (void)nv;                                                                                             \
+    double d[MAX_VARS];                                                                                   \
+    if (n > MAX_VARS || get_values(c, vr, n, d) != fmi3OK) return fmi3Error;                              \
+    for (size_t i = 0; i < n; ++i) v[i] = (T)d[i];                                                        \
+    return fmi3OK;                                                                                        \
+  }                                                                                                       \
+  EXPORT fmi3Status fmi3Set##NAME(fmi3Instance c, const fmi3ValueReference vr[], size_t n, const T v[],   \
+                                  size_t nv) {                                                            \
+    (void)nv;                                                                                             \
+    double d[MAX_VARS];                                                                                   \
+    if (n > MAX_VARS) return fmi3Error;                                                                   \
+    for (size_t i = 0; i < n; ++i) d[i] = (double)v[i];                                                   \
+    return set_values(c, vr, n, d);                                                                       \
+  }
+NARROW_ACCESSORS(Float32, float)
+NARROW_ACCESSORS(Int8, int8_t)
+NARROW_ACCESSORS(UInt8, uint8_t)
+NARROW_ACCESSORS(Int16, int16_t)
+NARROW_ACCESSORS(UInt16, uint16_t)
+NARROW_ACCESSORS(UInt32, uint32_t)
+NARROW_ACCESSORS(UInt64, uint64_t)
 EXPORT fmi3Status fmi3GetBoolean(fmi3Instance c, const fmi3ValueReference vr[], size_t n, fmi3Boolean v[], size_t nv) {
   (void)nv;
   double d[MAX_VARS];

@@ -164,12 +164,39 @@ TEST_P(Versions, TimeEventsCutTheStepWhereTheyFall) {
     auto p = load_fmu(fmu("time_events", GetParam()), options(interface, 0.1));
     const auto x = p.handle("x");
     const auto count = p.handle("count");
+    const bool me = std::string(interface) == "model_exchange";
     while (p.time_s() < 2.0 - 1e-9) {
       p.step_checked();
       const double t = p.time_s();
       const double n = std::floor(t / 0.25 + 1e-9);
-      EXPECT_EQ(count.get(), n) << interface << " at t = " << t;
+      // An event on a period's end is handled at the start of the next under
+      // Model Exchange (after its inputs are set): the record holds the value
+      // before it. The Co-Simulation FMU handles it inside its doStep.
+      const double shown = me ? std::floor(t / 0.25 - 1e-9) : n;
+      EXPECT_EQ(count.get(), shown) << interface << " at t = " << t;
       EXPECT_NEAR(x.get(), 0.25 * n * (n - 1) / 2 + n * (t - n * 0.25), 1e-9) << interface << " at t = " << t;
+    }
+  }
+}
+
+// DefaultExperiment startTime = 0.6 s: the FMU's clock starts there while
+// the run's starts at 0, so at run time t the staircase is floor((0.6 + t) /
+// 0.25) and x, which starts at 0, its integral from 0.6 s.
+TEST_P(Versions, TheDefaultExperimentStartTimeIsTheFmusTimeAtTheRunsStart) {
+  for (const char* interface : {"model_exchange", "co_simulation"}) {
+    auto p = load_fmu(fmu("time_events_start", GetParam()), options(interface, 0.1));
+    EXPECT_EQ(p.handle("count").get(), 2.0) << interface << ": floor(0.6 / 0.25) at initialisation";
+    const auto integral = [](double t) {  // of floor(s / 0.25) from 0 to t
+      const double n = std::floor(t / 0.25 + 1e-9);
+      return 0.25 * n * (n - 1) / 2 + n * (t - n * 0.25);
+    };
+    while (p.time_s() < 1.0 - 1e-9) {
+      p.step_checked();
+      const double t = p.time_s() + 0.6;
+      const double shown = std::string(interface) == "model_exchange" ? std::floor(t / 0.25 - 1e-9)  // as above
+                                                                       : std::floor(t / 0.25 + 1e-9);
+      EXPECT_EQ(p.handle("count").get(), shown) << interface << " at FMU time " << t;
+      EXPECT_NEAR(p.handle("x").get(), integral(t) - integral(0.6), 1e-9) << interface << " at FMU time " << t;
     }
   }
 }
@@ -238,6 +265,46 @@ TEST(Fmi3, Int64AndEnumerationVariablesGoBothWays) {
     p.handle("mode").set(5e9);  // past int32
     p.step_checked();
     EXPECT_EQ(p.handle("mode_out").get(), 5e9) << interface << ": a tunable Enumeration set during the run";
+  }
+}
+
+// FMI 3 Float32 and the small integer types: each a Cadmus variable of the
+// same storage type, so the storage range is the type's (range_problem), the
+// start values reach the FMU and come back, and values set during the run
+// go in through the type's own fmi3Set call.
+TEST(Fmi3, Float32AndTheSmallIntegerTypesAreVariablesOfTheirOwnStorageType) {
+  using cadmus::plant::Type;
+  struct Expect {
+    const char* name;
+    Type type;
+    double start, inside, outside;
+  };
+  const Expect cases[] = {
+      {"f32", Type::f32, static_cast<double>(0.1f), 1.5, 1e39},
+      {"i8", Type::i8, -100, 127, 128},
+      {"u8", Type::u8, 200, 255, -1},
+      {"i16", Type::i16, -30000, -32768, 40000},
+      {"u16", Type::u16, 60000, 65535, 65536},
+      {"u32", Type::u32, 4e9, 4294967295.0, 4294967296.0},
+      {"u64", Type::u64, 9007199254740992.0, 1e19, -1},
+  };
+  for (const char* interface : {"model_exchange", "co_simulation"}) {
+    auto p = load_fmu(fmus / "int_bool_narrow_fmi3.fmu", options(interface, 0.1));
+    for (const auto& c : cases) {
+      const std::string out = std::string(c.name) + "_out";
+      const auto& v = p.variables()[p.index_of(c.name)];
+      EXPECT_EQ(v.kind, Kind::parameter) << c.name;
+      EXPECT_EQ(v.type, c.type) << c.name;
+      EXPECT_EQ(p.variables()[p.index_of(out)].type, c.type) << out;
+      EXPECT_EQ(p.handle(out).get(), c.start) << interface << " " << out << ": the start went in and came back";
+      EXPECT_EQ(cadmus::plant::range_problem(v, c.inside), "") << c.name;
+      EXPECT_NE(cadmus::plant::range_problem(v, c.outside), "") << c.name << " refuses " << c.outside;
+      p.handle(c.name).set(c.inside);
+    }
+    p.step_checked();
+    for (const auto& c : cases) {
+      EXPECT_EQ(p.handle(std::string(c.name) + "_out").get(), c.inside) << interface << " " << c.name;
+    }
   }
 }
 

@@ -1,7 +1,8 @@
 /* Integer and boolean variables: n_out = 2 n_in + offset,
  * active = enable and n_in > 0, x' = n_in while enabled, 0 otherwise.
  * Past the table, for describe's "int64" variant (FMI 3): the value at
- * reference N_VARS is copied to N_VARS + 1, a parameter to an output. */
+ * reference N_VARS is copied to N_VARS + 1, a parameter to an output; for
+ * the "narrow" variant, N_VARS + 2 + 2 i to N_VARS + 3 + 2 i (i < 7). */
 #include "test_model.h"
 
 const char* const MODEL_NAME = "int_bool";
@@ -30,6 +31,7 @@ void model_outputs(Model* m) {
   m->v[ACTIVE] = m->v[ENABLE] != 0.0 && m->v[N_IN] > 0;
   m->v[DER_X] = m->v[ENABLE] != 0.0 ? m->v[N_IN] : 0.0;
   m->v[N_VARS + 1] = m->v[N_VARS];
+  for (int i = 0; i < 7; ++i) m->v[N_VARS + 3 + 2 * i] = m->v[N_VARS + 2 + 2 * i];
 }
 int model_derivatives(Model* m, double* dx) {
   model_outputs(m);
