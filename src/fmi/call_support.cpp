@@ -14,9 +14,8 @@ void FmuLog::message(int severity, const char* status, const char* category, con
   if (severity >= Severity::discard) last_error = text ? text : "";
 }
 
-void check_status(int status, const char* function, std::string_view prefix, const FmuCalls& calls,
-                  const FmuLog& log) {
-  if (status == Severity::ok || status == Severity::warning) return;
+void status_failed(int status, const char* function, std::string_view prefix, const FmuCalls& calls,
+                   const FmuLog& log) {
   static const char* const names[] = {"OK", "Warning", "Discard", "Error", "Fatal", "Pending"};
   const char* name = status >= 0 && status <= 5 ? names[status] : "an unknown status";
   std::string text = fmt::format("fmu '{}': {} at t = {:.9g} s returned {}{}", log.instance, function, calls.now_s,

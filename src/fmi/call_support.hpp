@@ -24,9 +24,17 @@ F* resolve(void* library, const char* name, const FmuSetup& setup, const char* n
   return f;
 }
 
-// Throws unless `status` is ok or warning: "fmu 'ball': fmi2DoStep at t = 0.5 s
-// returned fmi2Error: <the FMU's last logged error>".
-void check_status(int status, const char* function, std::string_view prefix, const FmuCalls& calls,
-                  const FmuLog& log);
+// The failure of a call that returned discard, error or fatal (or a status
+// the standards do not define): "fmu 'ball': fmi2DoStep at t = 0.5 s returned
+// fmi2Error: <the FMU's last logged error>".
+[[noreturn]] void status_failed(int status, const char* function, std::string_view prefix, const FmuCalls& calls,
+                                const FmuLog& log);
+
+// Throws unless `status` is ok or warning. Inline: it follows every call.
+inline void check_status(int status, const char* function, std::string_view prefix, const FmuCalls& calls,
+                         const FmuLog& log) {
+  if (status == Severity::ok || status == Severity::warning) [[likely]] return;
+  status_failed(status, function, prefix, calls, log);
+}
 
 }  // namespace cadmus::fmi

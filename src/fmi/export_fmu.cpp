@@ -164,7 +164,9 @@ std::string model_description(const plant::Plant& p, const plantdef::PlantSpec& 
                                              "events every {:.17g} s; the variables they set are held between them.",
                                              p.sample_time_s())
                                : "");
-    xml += fmt::format("  <ModelExchange modelIdentifier=\"{}\"/>\n", spec.name);
+    // Its completedIntegratorStep does nothing (FMI 3's default says so already).
+    xml += fmt::format("  <ModelExchange modelIdentifier=\"{}\"{}/>\n", spec.name,
+                       version == 2 ? " completedIntegratorStepNotNeeded=\"true\"" : "");
   }
   xml += fmt::format("  <CoSimulation modelIdentifier=\"{}\"{}/>\n", spec.name,
                      version == 3 ? fmt::format(" fixedInternalStepSize=\"{:.17g}\"", p.sample_time_s()) : "");

@@ -31,7 +31,7 @@ FmuInstance::FmuInstance(FmuModel& model) : model_(model) {
   calls_->instantiate();
   if (model_exchange()) {
     me_.emplace(*calls_, m.state_slots.size(), model.md.event_indicators, model.method,
-                model.options.event_tolerance_s);
+                model.options.event_tolerance_s, model.md.completed_step_needed);
   }
 }
 
@@ -56,7 +56,7 @@ void FmuInstance::set(const RefList& list, ValueType type) {
 }
 
 void FmuInstance::set_all(Typed& typed) {
-  for (int t = 0; t < value_type_count; ++t) set(typed.of(static_cast<ValueType>(t)), static_cast<ValueType>(t));
+  for (const auto t : typed.used) set(typed.of(t), t);
 }
 
 void FmuInstance::get(const RefList& list, ValueType type) {
@@ -87,30 +87,54 @@ bool FmuInstance::differs(ValueType type, std::size_t slot) const noexcept {
   return ints_[slot] != shadow_ints_[slot];
 }
 
-bool FmuInstance::changed(const Typed& typed) const {
-  for (int t = 0; t < value_type_count; ++t) {
-    for (const auto s : typed.of(static_cast<ValueType>(t)).slot) {
-      if (differs(static_cast<ValueType>(t), s)) return true;
+// Whether any input or parameter differs from what the FMU last got: the
+// settable values hold the heads of the buffers (variable_map.cpp).
+bool FmuInstance::anything_set() const noexcept {
+  const auto& m = model_.map;
+  return (m.settable_reals && std::memcmp(reals_.data(), shadow_reals_.data(), m.settable_reals * sizeof(double))) ||
+         (m.settable_ints && std::memcmp(ints_.data(), shadow_ints_.data(), m.settable_ints * sizeof(std::int32_t))) ||
+         (m.settable_narrow &&
+          std::memcmp(narrow_.data(), shadow_narrow_.data(), m.settable_narrow * sizeof(std::uint64_t)));
+}
+
+// Which of them: one loop per storage.
+bool FmuInstance::changed(const RefList& list, ValueType type) const {
+  if (held_as_double(type)) {
+    for (const auto s : list.slot) {
+      if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) return true;
     }
+    return false;
+  }
+  for (const auto s : list.slot) {
+    if (differs(type, s)) return true;
   }
   return false;
 }
 
-void FmuInstance::remember(const Typed& typed) {
-  for (int t = 0; t < value_type_count; ++t) {
-    const auto type = static_cast<ValueType>(t);
-    for (const auto s : typed.of(type).slot) {
-      if (held_as_double(type)) shadow_reals_[s] = reals_[s];
-      else if (held_narrow(type)) shadow_narrow_[s] = narrow_[s];
-      else shadow_ints_[s] = ints_[s];
-    }
+bool FmuInstance::changed(const Typed& typed) const {
+  for (const auto t : typed.used) {
+    if (changed(typed.of(t), t)) return true;
   }
+  return false;
+}
+
+void FmuInstance::remember(const RefList& list, ValueType type) {
+  for (const auto s : list.slot) {
+    if (held_as_double(type)) shadow_reals_[s] = reals_[s];
+    else if (held_narrow(type)) shadow_narrow_[s] = narrow_[s];
+    else shadow_ints_[s] = ints_[s];
+  }
+}
+
+void FmuInstance::remember(const Typed& typed) {
+  for (const auto t : typed.used) remember(typed.of(t), t);
 }
 
 // A fixed parameter takes its value at initialisation only (FMI 2.0 section
 // 2.2.7, FMI 3.0 section 2.4.7.4): a change afterwards is refused, not dropped.
 void FmuInstance::refuse_fixed_changes() const {
   const auto& f = model_.map.fixed;
+  if (!changed(f)) return;  // the common case, checked without a name search
   for (const auto& v : model_.map.variables) {
     if (v.kind != plant::Kind::parameter) continue;
     const auto& slots = f.of(v.type).slot;
@@ -122,19 +146,27 @@ void FmuInstance::refuse_fixed_changes() const {
   }
 }
 
-// Inputs and changed parameters to the FMU: continuous inputs directly;
-// discrete inputs and tunable parameters in event mode (Model Exchange).
+// Changed inputs and parameters to the FMU: continuous inputs directly;
+// discrete inputs and tunable parameters in event mode (Model Exchange). An
+// FMU keeps what was set until it is set again (FMI 2.0 section 2.1.7, FMI 3.0
+// section 2.2.6), so a value equal to the one it last got is not sent again.
 void FmuInstance::push_values() {
   auto& m = model_.map;
+  if (!anything_set()) return;  // the common step: nothing for the FMU
   refuse_fixed_changes();
-  set(m.continuous_inputs, ValueType::real);
+  const bool inputs = changed(m.continuous_inputs, ValueType::real);
+  if (inputs) {
+    set(m.continuous_inputs, ValueType::real);
+    remember(m.continuous_inputs, ValueType::real);
+  }
   if (!model_exchange()) {
-    set_all(m.discrete_inputs);
+    if (changed(m.discrete_inputs)) set_all(m.discrete_inputs);
     if (changed(m.tunable)) set_all(m.tunable);
+    remember(m.discrete_inputs);
     remember(m.tunable);
     return;
   }
-  me_->inputs_set();
+  if (inputs) me_->inputs_set();
   if (changed(m.discrete_inputs) || changed(m.tunable)) {
     me_->in_event_mode([&] {
       set_all(m.discrete_inputs);
@@ -147,7 +179,7 @@ void FmuInstance::push_values() {
 
 void FmuInstance::read_values() {
   auto& m = model_.map;
-  for (int t = 0; t < value_type_count; ++t) get(m.read.of(static_cast<ValueType>(t)), static_cast<ValueType>(t));
+  for (const auto t : m.read.used) get(m.read.of(t), t);
   if (me_) {
     const auto& x = me_->x();
     for (std::size_t i = 0; i < x.size(); ++i) reals_[m.state_slots[i]] = x[i];
@@ -179,7 +211,7 @@ void FmuInstance::reset() {
   calls_->reset();
   if (me_) {
     me_.emplace(*calls_, model_.map.state_slots.size(), model_.md.event_indicators, model_.method,
-                model_.options.event_tolerance_s);
+                model_.options.event_tolerance_s, model_.md.completed_step_needed);
   }
   initialise();
 }
@@ -191,7 +223,8 @@ void FmuInstance::step() {
   const auto k = static_cast<double>(step_index_);
   const double t0 = model_.md.default_start_s;
   if (me_) {
-    std::copy(me_->x().begin(), me_->x().end(), previous_.begin());
+    const auto& x = me_->x();
+    for (std::size_t i = 0; i < x.size(); ++i) previous_[i] = x[i];  // a few doubles: no memmove call
     for (int j = 1; j <= n; ++j) me_->advance(t0 + (k * n + j) * h / n);
   } else {
     for (int j = 0; j < n; ++j) {

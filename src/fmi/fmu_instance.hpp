@@ -34,7 +34,10 @@ class FmuInstance {
   void set_all(Typed& typed);
   void get(const RefList& list, ValueType type);
   [[nodiscard]] bool differs(ValueType type, std::size_t slot) const noexcept;
+  [[nodiscard]] bool anything_set() const noexcept;
+  [[nodiscard]] bool changed(const RefList& list, ValueType type) const;
   [[nodiscard]] bool changed(const Typed& typed) const;
+  void remember(const RefList& list, ValueType type);
   void remember(const Typed& typed);
   void push_values();
   void read_values();

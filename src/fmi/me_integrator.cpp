@@ -16,6 +16,11 @@ constexpr int max_event_iterations = 1000;  // discrete-state updates of one eve
 constexpr int max_events_per_step = 10000;  // more: the model chatters (Zeno)
 constexpr int max_bisections = 200;
 
+// A state vector is a handful of doubles: a plain loop, not a call to memmove.
+inline void copy_states(const MeIntegrator::State& from, MeIntegrator::State& to) noexcept {
+  for (std::size_t i = 0; i < from.size(); ++i) to[i] = from[i];
+}
+
 std::variant<solve::Euler<MeIntegrator::State>, solve::Heun<MeIntegrator::State>, solve::Rk4<MeIntegrator::State>>
 make_stepper(Method m, const MeIntegrator::State& prototype) {
   switch (m) {
@@ -29,14 +34,23 @@ make_stepper(Method m, const MeIntegrator::State& prototype) {
 }  // namespace
 
 MeIntegrator::MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method,
-                           double event_tolerance_s)
-    : fmu_(fmu), stepper_(make_stepper(method, State(states))), tolerance_(event_tolerance_s), x_(states),
-      x0_(states), x1_(states), z_(indicators), z1_(indicators), zm_(indicators), xm_(states) {}
+                           double event_tolerance_s, bool completed_needed)
+    : fmu_(fmu), stepper_(make_stepper(method, State(states))), tolerance_(event_tolerance_s),
+      completed_needed_(completed_needed), x_(states),
+      x0_(states), x1_(states), z_(indicators), z1_(indicators), zm_(indicators), xm_(states),
+      states_given_(states) {}
+
+bool MeIntegrator::completed_step(bool& terminate) {
+  terminate = false;
+  return completed_needed_ && fmu_.completed_integrator_step(terminate);
+}
 
 void MeIntegrator::start(double t) {
   t_ = t;
   fmu_.now_s = t;
   fmu_.get_states(x_);
+  time_given_ = t;  // the FMU's time from initialisation
+  states_given_ = x_;
   pending_ = true;
 }
 
@@ -68,6 +82,7 @@ void MeIntegrator::event_iteration() {
   }
   fmu_.enter_continuous_time_mode();
   fmu_.get_states(x_);
+  std::copy(x_.begin(), x_.end(), states_given_.begin());  // what it holds now (a reinitialisation)
   fmu_.get_indicators(z_);
 }
 
@@ -94,9 +109,9 @@ void MeIntegrator::states_edited() {
   const State edited = x_;
   settle_pending();
   x_ = edited;
-  fmu_.now_s = t_;
-  fmu_.set_time(t_);
-  fmu_.set_states(x_);
+  to_time(t_);
+  fmu_.set_states(x_);  // always: the edit is news to the FMU
+  std::copy(x_.begin(), x_.end(), states_given_.begin());
   fmu_.get_indicators(z_);
 }
 
@@ -108,21 +123,19 @@ void MeIntegrator::inputs_set() {
 }
 
 void MeIntegrator::step_from(const State& from, State& to, double t, double h) {
-  std::copy(from.begin(), from.end(), to.begin());
+  copy_states(from, to);
   auto system = [this](const State& x, State& dxdt, double time) {
-    fmu_.now_s = time;
-    fmu_.set_time(time);
-    fmu_.set_states(x);
+    to_time(time);
+    to_states(x);
     fmu_.get_derivatives(dxdt);
   };
   std::visit([&](auto& s) { s.do_step(system, to, t, h); }, stepper_);
 }
 
 void MeIntegrator::evaluate_indicators(double t, const State& x, State& z) {
-  fmu_.now_s = t;
-  fmu_.set_time(t);
-  fmu_.set_states(x);
-  fmu_.get_indicators(z);
+  to_time(t);
+  to_states(x);
+  if (!z.empty()) fmu_.get_indicators(z);  // none declared: no call
 }
 
 // FMI 2.0 section 3.1 and FMI 3.0 section 3.1: an event when an indicator
@@ -174,7 +187,7 @@ void MeIntegrator::advance(double t_end) {
       handle_event();
       continue;
     }
-    std::copy(x_.begin(), x_.end(), x0_.begin());
+    copy_states(x_, x0_);
     step_from(x0_, x1_, t_, stop - t_);
     evaluate_indicators(stop, x1_, z1_);
     bool terminate = false;
@@ -183,7 +196,7 @@ void MeIntegrator::advance(double t_end) {
       t_ += h;
       fmu_.now_s = t_;
       evaluate_indicators(t_, x_, z1_);
-      (void)fmu_.completed_integrator_step(terminate);
+      (void)completed_step(terminate);
       if (terminate) terminated();
       handle_event();
       continue;
@@ -191,7 +204,7 @@ void MeIntegrator::advance(double t_end) {
     t_ = stop;
     x_.swap(x1_);
     z_.swap(z1_);
-    const bool step_event = fmu_.completed_integrator_step(terminate);
+    const bool step_event = completed_step(terminate);
     if (terminate) terminated();
     if (timed) next_defined_ = false;
     if (!timed && !step_event) continue;

@@ -39,7 +39,10 @@ enum class Method { euler, heun, rk4 };
 class MeIntegrator {
  public:
   using State = std::vector<double>;
-  MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method, double event_tolerance_s);
+  // completed_needed: whether completedIntegratorStep follows each step
+  // (ModelDescription::completed_step_needed); when not, none is called.
+  MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method, double event_tolerance_s,
+               bool completed_needed = true);
 
   // Right after exitInitializationMode (the FMU is in event mode): the states
   // read; the event iteration waits for the first advance.
@@ -68,18 +71,44 @@ class MeIntegrator {
   double locate(double t, double h, State& x_event);
   void handle_event();
   void settle_pending();
+  void to_time(double t);
+  void to_states(const State& x);
+  bool completed_step(bool& terminate);
   void event_iteration();
   [[noreturn]] void terminated() const;
 
   FmuCalls& fmu_;
   std::variant<solve::Euler<State>, solve::Heun<State>, solve::Rk4<State>> stepper_;
   double tolerance_;
+  bool completed_needed_;
   double t_ = 0.0;
   State x_, x0_, x1_, z_, z1_, zm_, xm_;
   bool next_defined_ = false;
   bool pending_ = false;
+  // What the FMU was last given (or gave): setTime and setContinuousStates
+  // are skipped when they would give it the same again (RK4's two midpoint
+  // stages share a time; a step starts from the states it ended with).
+  double time_given_ = 0.0;
+  State states_given_;
   double next_time_ = 0.0;
   std::int64_t events_ = 0;
 };
+
+// Called at every stage of every step: inline.
+inline void MeIntegrator::to_time(double t) {
+  fmu_.now_s = t;
+  if (t == time_given_) return;
+  fmu_.set_time(t);
+  time_given_ = t;
+}
+
+inline void MeIntegrator::to_states(const State& x) {
+  const std::size_t n = x.size();
+  std::size_t i = 0;
+  while (i < n && x[i] == states_given_[i]) ++i;  // a NaN compares unequal: set again
+  if (i == n) return;
+  fmu_.set_states(x);
+  for (; i < n; ++i) states_given_[i] = x[i];  // the equal head is already there
+}
 
 }  // namespace cadmus::fmi

@@ -128,7 +128,11 @@ DeclaredType declared(const Reader& r, const pugi::xml_node& n) {
 }
 
 void read_interfaces(const pugi::xml_node& root, ModelDescription& md) {
-  if (const auto me = root.child("ModelExchange")) md.model_exchange = {true, me.attribute("modelIdentifier").value()};
+  if (const auto me = root.child("ModelExchange")) {
+    md.model_exchange = {true, me.attribute("modelIdentifier").value()};
+    md.completed_step_needed = md.fmi_version == 2 ? !me.attribute("completedIntegratorStepNotNeeded").as_bool(false)
+                                                   : me.attribute("needsCompletedIntegratorStep").as_bool(false);
+  }
   if (const auto cs = root.child("CoSimulation")) md.co_simulation = {true, cs.attribute("modelIdentifier").value()};
   if (const auto de = root.child("DefaultExperiment")) {
     if (de.attribute("stepSize")) md.default_step_s = de.attribute("stepSize").as_double();

@@ -62,6 +62,12 @@ struct ModelDescription {
   // (ModelStructure's derivatives, FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8).
   std::vector<std::size_t> states;
   std::size_t event_indicators = 0;
+  // Whether completedIntegratorStep must follow each integrator step: FMI 2
+  // unless ModelExchange says completedIntegratorStepNotNeeded="true", FMI 3
+  // only when it says needsCompletedIntegratorStep="true" (FMI 2.0 section
+  // 3.3.1, FMI 3.0 section 3.2.1); an FMU that needs none asks for no step
+  // events.
+  bool completed_step_needed = true;
   std::optional<double> default_step_s;  // DefaultExperiment stepSize
   double default_start_s = 0.0;          // DefaultExperiment startTime: the FMU's time at the run's t = 0
   std::optional<double> default_stop_s;

@@ -40,9 +40,22 @@ void file(VariableMap& m, const ModelVariable& v, const Exposed& e) {
 
 }  // namespace
 
+void give_slot(VariableMap& m, const ModelVariable& v, Exposed& e) {
+  if (held_as_double(v.type)) {
+    e.slot = m.reals++;
+    m.real_start.push_back(v.start.value_or(0.0));
+  } else if (held_narrow(v.type)) {
+    e.slot = m.narrow++;
+    m.narrow_start.push_back(narrow_slot(v.type, v.start.value_or(0.0)));
+  } else {
+    e.slot = m.ints++;
+    m.int_start.push_back(static_cast<std::int32_t>(v.start.value_or(0.0)));
+  }
+}
+
 VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
   VariableMap m;
-  std::vector<std::size_t> slot_of(md.variables.size(), 0);
+  std::vector<std::size_t> slot_of(md.variables.size(), 0), source;
   for (std::size_t i = 0; i < md.variables.size(); ++i) {
     const auto& v = md.variables[i];
     if (v.causality == Causality::independent) continue;  // time: every record carries it
@@ -52,23 +65,25 @@ VariableMap map_variables(const ModelDescription& md, bool model_exchange) {
       e.min = v.min;
       e.max = v.max;
     }
-    if (held_as_double(v.type)) {
-      e.slot = m.reals++;
-      m.real_start.push_back(v.start.value_or(0.0));
-    } else if (held_narrow(v.type)) {
-      e.slot = m.narrow++;
-      m.narrow_start.push_back(narrow_slot(v.type, v.start.value_or(0.0)));
-    } else {
-      e.slot = m.ints++;
-      m.int_start.push_back(static_cast<std::int32_t>(v.start.value_or(0.0)));
-    }
-    slot_of[i] = e.slot;
-    file(m, v, e);
     m.variables.push_back(std::move(e));
+    source.push_back(i);
+  }
+  // The settable values (inputs, parameters) take the first slots of each
+  // buffer, so that one comparison of that head says whether any was set.
+  for (const bool first : {true, false}) {
+    for (std::size_t k = 0; k < m.variables.size(); ++k) {
+      if (settable(m.variables[k].kind) == first) give_slot(m, md.variables[source[k]], m.variables[k]);
+    }
+    if (first) m.settable_reals = m.reals, m.settable_ints = m.ints, m.settable_narrow = m.narrow;
+  }
+  for (std::size_t k = 0; k < m.variables.size(); ++k) {
+    slot_of[source[k]] = m.variables[k].slot;
+    file(m, md.variables[source[k]], m.variables[k]);
   }
   if (model_exchange) {
     for (const auto s : md.states) m.state_slots.push_back(slot_of[s]);
   }
+  for (auto* typed : {&m.discrete_inputs, &m.tunable, &m.fixed, &m.read}) typed->seal();
   return m;
 }
 

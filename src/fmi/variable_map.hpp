@@ -34,16 +34,27 @@ struct RefList {
   }
 };
 
-// One RefList per value type, indexed by ValueType.
+// One RefList per value type, indexed by ValueType; `used` lists the types
+// that have any (seal() after the last add), so that what runs every step
+// visits only those.
 struct Typed {
   std::array<RefList, value_type_count> lists;
+  std::vector<ValueType> used;
   RefList& of(ValueType t) { return lists[static_cast<std::size_t>(t)]; }
   [[nodiscard]] const RefList& of(ValueType t) const { return lists[static_cast<std::size_t>(t)]; }
+  void seal() {
+    used.clear();
+    for (int t = 0; t < value_type_count; ++t) {
+      if (!lists[static_cast<std::size_t>(t)].vr.empty()) used.push_back(static_cast<ValueType>(t));
+    }
+  }
 };
 
 struct VariableMap {
   std::vector<Exposed> variables;
   std::size_t reals = 0, ints = 0, narrow = 0;
+  // The inputs and parameters hold the first slots of each buffer.
+  std::size_t settable_reals = 0, settable_ints = 0, settable_narrow = 0;
   std::vector<double> real_start;       // the buffers' first values
   std::vector<std::int32_t> int_start;
   std::vector<std::uint64_t> narrow_start;
