@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "call_support.hpp"
+#include "common_calls.hpp"
 #include "fmi3_api.h"
 #include "narrow_types.hpp"
 
@@ -40,14 +40,38 @@ void fmi3_logger(fmi3InstanceEnvironment environment, fmi3Status status, fmi3Str
   static_cast<FmuLog*>(environment)->message(s, names[s], category, message);
 }
 
-class Fmi3Calls final : public FmuCalls {
+// FMI 3's names and types of the calls CommonCalls makes.
+struct Fmi3 {
+  static constexpr const char* name = "FMI 3";
+  static constexpr const char* prefix = "fmi3";
+  using Instance = fmi3Instance;
+  using FreeInstance = fmi3FreeInstanceTYPE;
+  using ExitInitialization = fmi3ExitInitializationModeTYPE;
+  using Reset = fmi3ResetTYPE;
+  using EnterEventMode = fmi3EnterEventModeTYPE;
+  using EnterContinuousTimeMode = fmi3EnterContinuousTimeModeTYPE;
+  using SetTime = fmi3SetTimeTYPE;
+  using SetContinuousStates = fmi3SetContinuousStatesTYPE;
+  using GetContinuousStates = fmi3GetContinuousStatesTYPE;
+  using GetDerivatives = fmi3GetContinuousStateDerivativesTYPE;
+  using GetEventIndicators = fmi3GetEventIndicatorsTYPE;
+  static constexpr const char* free_instance = "fmi3FreeInstance";
+  static constexpr const char* exit_initialization = "fmi3ExitInitializationMode";
+  static constexpr const char* reset = "fmi3Reset";
+  static constexpr const char* enter_event_mode = "fmi3EnterEventMode";
+  static constexpr const char* enter_continuous_time_mode = "fmi3EnterContinuousTimeMode";
+  static constexpr const char* set_time = "fmi3SetTime";
+  static constexpr const char* set_continuous_states = "fmi3SetContinuousStates";
+  static constexpr const char* get_continuous_states = "fmi3GetContinuousStates";
+  static constexpr const char* get_derivatives = "fmi3GetContinuousStateDerivatives";
+  static constexpr const char* get_event_indicators = "fmi3GetEventIndicators";
+};
+
+class Fmi3Calls final : public CommonCalls<Fmi3> {
  public:
-  Fmi3Calls(void* lib, const ModelDescription& md, const FmuSetup& setup) : md_(md), setup_(setup) {
+  Fmi3Calls(void* lib, const ModelDescription& md, const FmuSetup& setup) : CommonCalls(lib, md, setup) {
     const char* common = "every FMI 3 interface";
-    free_ = resolve<fmi3FreeInstanceTYPE>(lib, "fmi3FreeInstance", setup, common);
     enter_init_ = resolve<fmi3EnterInitializationModeTYPE>(lib, "fmi3EnterInitializationMode", setup, common);
-    exit_init_ = resolve<fmi3ExitInitializationModeTYPE>(lib, "fmi3ExitInitializationMode", setup, common);
-    reset_ = resolve<fmi3ResetTYPE>(lib, "fmi3Reset", setup, common);
     get_float64_ = resolve<fmi3GetFloat64TYPE>(lib, "fmi3GetFloat64", setup, common);
     get_int32_ = resolve<fmi3GetInt32TYPE>(lib, "fmi3GetInt32", setup, common);
     get_boolean_ = resolve<fmi3GetBooleanTYPE>(lib, "fmi3GetBoolean", setup, common);
@@ -72,28 +96,14 @@ class Fmi3Calls final : public FmuCalls {
     if (setup.kind == InterfaceKind::model_exchange) {
       const char* me = "Model Exchange";
       instantiate_me_ = resolve<fmi3InstantiateModelExchangeTYPE>(lib, "fmi3InstantiateModelExchange", setup, me);
-      enter_event_ = resolve<fmi3EnterEventModeTYPE>(lib, "fmi3EnterEventMode", setup, me);
       update_discrete_ = resolve<fmi3UpdateDiscreteStatesTYPE>(lib, "fmi3UpdateDiscreteStates", setup, me);
-      enter_continuous_ = resolve<fmi3EnterContinuousTimeModeTYPE>(lib, "fmi3EnterContinuousTimeMode", setup, me);
       completed_ = resolve<fmi3CompletedIntegratorStepTYPE>(lib, "fmi3CompletedIntegratorStep", setup, me);
-      set_time_ = resolve<fmi3SetTimeTYPE>(lib, "fmi3SetTime", setup, me);
-      set_states_ = resolve<fmi3SetContinuousStatesTYPE>(lib, "fmi3SetContinuousStates", setup, me);
-      get_states_ = resolve<fmi3GetContinuousStatesTYPE>(lib, "fmi3GetContinuousStates", setup, me);
-      get_derivatives_ =
-          resolve<fmi3GetContinuousStateDerivativesTYPE>(lib, "fmi3GetContinuousStateDerivatives", setup, me);
-      get_indicators_ = resolve<fmi3GetEventIndicatorsTYPE>(lib, "fmi3GetEventIndicators", setup, me);
     } else {
       const char* cs = "Co-Simulation";
       instantiate_cs_ = resolve<fmi3InstantiateCoSimulationTYPE>(lib, "fmi3InstantiateCoSimulation", setup, cs);
       do_step_ = resolve<fmi3DoStepTYPE>(lib, "fmi3DoStep", setup, cs);
     }
   }
-  ~Fmi3Calls() override {
-    if (instance_) free_(instance_);
-  }
-
-  std::string_view prefix() const noexcept override { return "fmi3"; }
-
   void instantiate() override {
     // FMI 3.0 section 2.3.1: the resource path is a native path ending in a separator.
     const std::string resources = setup_.resources.string() + "/";
@@ -115,8 +125,6 @@ class Fmi3Calls final : public FmuCalls {
   void enter_initialization(double start) override {
     check(enter_init_(instance_, false, 0.0, start, false, 0.0), "fmi3EnterInitializationMode");
   }
-  void exit_initialization() override { check(exit_init_(instance_), "fmi3ExitInitializationMode"); }
-  void reset() override { check(reset_(instance_), "fmi3Reset"); }
 
   void get_reals(std::span<const std::uint32_t> vr, double* out) override {
     if (!vr.empty()) check(get_float64_(instance_, vr.data(), vr.size(), out, vr.size()), "fmi3GetFloat64");
@@ -175,32 +183,17 @@ class Fmi3Calls final : public FmuCalls {
           set_names_[i].c_str());
   }
 
-  void enter_event_mode() override { check(enter_event_(instance_), "fmi3EnterEventMode"); }
   EventUpdate update_discrete_states() override {
     fmi3Boolean more = false, stop = false, nominals = false, values = false, defined = false;
     fmi3Float64 next = 0.0;
     check(update_discrete_(instance_, &more, &stop, &nominals, &values, &defined, &next), "fmi3UpdateDiscreteStates");
     return {more, stop, values, defined, next};
   }
-  void enter_continuous_time_mode() override { check(enter_continuous_(instance_), "fmi3EnterContinuousTimeMode"); }
   bool completed_integrator_step(bool& terminate) override {
     fmi3Boolean event = false, stop = false;
     check(completed_(instance_, true, &event, &stop), "fmi3CompletedIntegratorStep");
     terminate = stop;
     return event;
-  }
-  void set_time(double t) override { check(set_time_(instance_, t), "fmi3SetTime"); }
-  void set_states(std::span<const double> x) override {
-    if (!x.empty()) check(set_states_(instance_, x.data(), x.size()), "fmi3SetContinuousStates");
-  }
-  void get_states(std::span<double> x) override {
-    if (!x.empty()) check(get_states_(instance_, x.data(), x.size()), "fmi3GetContinuousStates");
-  }
-  void get_derivatives(std::span<double> dx) override {
-    if (!dx.empty()) check(get_derivatives_(instance_, dx.data(), dx.size()), "fmi3GetContinuousStateDerivatives");
-  }
-  void get_indicators(std::span<double> z) override {
-    if (!z.empty()) check(get_indicators_(instance_, z.data(), z.size()), "fmi3GetEventIndicators");
   }
 
   bool do_step(double t, double h) override {
@@ -217,21 +210,11 @@ class Fmi3Calls final : public FmuCalls {
       booleans_size_ = n;
     }
   }
-  void check(fmi3Status status, const char* function) const {
-    check_status(status, function, "fmi3", *this, *setup_.log);
-  }
-
-  const ModelDescription& md_;
-  FmuSetup setup_;
-  fmi3Instance instance_ = nullptr;
   std::unique_ptr<fmi3Boolean[]> booleans_;  // vector<bool> has no data()
   std::size_t booleans_size_ = 0;
   fmi3InstantiateModelExchangeTYPE* instantiate_me_ = nullptr;
   fmi3InstantiateCoSimulationTYPE* instantiate_cs_ = nullptr;
-  fmi3FreeInstanceTYPE* free_ = nullptr;
   fmi3EnterInitializationModeTYPE* enter_init_ = nullptr;
-  fmi3ExitInitializationModeTYPE* exit_init_ = nullptr;
-  fmi3ResetTYPE* reset_ = nullptr;
   fmi3GetFloat64TYPE* get_float64_ = nullptr;
   fmi3GetInt32TYPE* get_int32_ = nullptr;
   fmi3GetBooleanTYPE* get_boolean_ = nullptr;
@@ -243,15 +226,8 @@ class Fmi3Calls final : public FmuCalls {
   std::vector<fmi3Int64> wide_;
   std::array<void*, value_type_count> get_narrow_{}, set_narrow_{};  // per held_narrow type
   std::array<std::string, value_type_count> get_names_, set_names_;
-  fmi3EnterEventModeTYPE* enter_event_ = nullptr;
   fmi3UpdateDiscreteStatesTYPE* update_discrete_ = nullptr;
-  fmi3EnterContinuousTimeModeTYPE* enter_continuous_ = nullptr;
   fmi3CompletedIntegratorStepTYPE* completed_ = nullptr;
-  fmi3SetTimeTYPE* set_time_ = nullptr;
-  fmi3SetContinuousStatesTYPE* set_states_ = nullptr;
-  fmi3GetContinuousStatesTYPE* get_states_ = nullptr;
-  fmi3GetContinuousStateDerivativesTYPE* get_derivatives_ = nullptr;
-  fmi3GetEventIndicatorsTYPE* get_indicators_ = nullptr;
   fmi3DoStepTYPE* do_step_ = nullptr;
 };
 
