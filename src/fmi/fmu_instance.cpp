@@ -2,6 +2,7 @@
 #include "fmu_instance.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -45,14 +46,22 @@ void FmuInstance::set(const RefList& list, ValueType type) {
     return;
   }
   if (held_as_double(type)) {
-    for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_reals_[i] = reals_[list.slot[i]];
-    if (type == ValueType::real) calls_->set_reals(list.vr, scratch_reals_.data());
-    else calls_->set_int64s(list.vr, scratch_reals_.data());
+    const double* in = &reals_[list.slot[0]];  // in place when the slots follow one another
+    if (!list.contiguous) {
+      for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_reals_[i] = reals_[list.slot[i]];
+      in = scratch_reals_.data();
+    }
+    if (type == ValueType::real) calls_->set_reals(list.vr, in);
+    else calls_->set_int64s(list.vr, in);
     return;
   }
-  for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_ints_[i] = ints_[list.slot[i]];
-  if (type == ValueType::integer) calls_->set_integers(list.vr, scratch_ints_.data());
-  else calls_->set_booleans(list.vr, scratch_ints_.data());
+  const std::int32_t* in = &ints_[list.slot[0]];
+  if (!list.contiguous) {
+    for (std::size_t i = 0; i < list.slot.size(); ++i) scratch_ints_[i] = ints_[list.slot[i]];
+    in = scratch_ints_.data();
+  }
+  if (type == ValueType::integer) calls_->set_integers(list.vr, in);
+  else calls_->set_booleans(list.vr, in);
 }
 
 void FmuInstance::set_all(Typed& typed) {
@@ -69,14 +78,20 @@ void FmuInstance::get(const RefList& list, ValueType type) {
     return;
   }
   if (held_as_double(type)) {
-    if (type == ValueType::real) calls_->get_reals(list.vr, scratch_reals_.data());
-    else calls_->get_int64s(list.vr, scratch_reals_.data());
-    for (std::size_t i = 0; i < list.slot.size(); ++i) reals_[list.slot[i]] = scratch_reals_[i];
+    double* out = list.contiguous ? &reals_[list.slot[0]] : scratch_reals_.data();
+    if (type == ValueType::real) calls_->get_reals(list.vr, out);
+    else calls_->get_int64s(list.vr, out);
+    if (!list.contiguous) {
+      for (std::size_t i = 0; i < list.slot.size(); ++i) reals_[list.slot[i]] = scratch_reals_[i];
+    }
     return;
   }
-  if (type == ValueType::integer) calls_->get_integers(list.vr, scratch_ints_.data());
-  else calls_->get_booleans(list.vr, scratch_ints_.data());
-  for (std::size_t i = 0; i < list.slot.size(); ++i) ints_[list.slot[i]] = scratch_ints_[i];
+  std::int32_t* out = list.contiguous ? &ints_[list.slot[0]] : scratch_ints_.data();
+  if (type == ValueType::integer) calls_->get_integers(list.vr, out);
+  else calls_->get_booleans(list.vr, out);
+  if (!list.contiguous) {
+    for (std::size_t i = 0; i < list.slot.size(); ++i) ints_[list.slot[i]] = scratch_ints_[i];
+  }
 }
 
 // Whether the value in `slot` of storage for `type` differs from its shadow
@@ -101,7 +116,7 @@ bool FmuInstance::anything_set() const noexcept {
 bool FmuInstance::changed(const RefList& list, ValueType type) const {
   if (held_as_double(type)) {
     for (const auto s : list.slot) {
-      if (std::memcmp(&reals_[s], &shadow_reals_[s], sizeof(double)) != 0) return true;
+      if (std::bit_cast<std::uint64_t>(reals_[s]) != std::bit_cast<std::uint64_t>(shadow_reals_[s])) return true;
     }
     return false;
   }
@@ -112,22 +127,16 @@ bool FmuInstance::changed(const RefList& list, ValueType type) const {
 }
 
 bool FmuInstance::changed(const Typed& typed) const {
-  for (const auto t : typed.used) {
-    if (changed(typed.of(t), t)) return true;
+  for (const auto s : typed.real_slots) {
+    if (std::bit_cast<std::uint64_t>(reals_[s]) != std::bit_cast<std::uint64_t>(shadow_reals_[s])) return true;
+  }
+  for (const auto s : typed.int_slots) {
+    if (ints_[s] != shadow_ints_[s]) return true;
+  }
+  for (const auto s : typed.narrow_slots) {
+    if (narrow_[s] != shadow_narrow_[s]) return true;
   }
   return false;
-}
-
-void FmuInstance::remember(const RefList& list, ValueType type) {
-  for (const auto s : list.slot) {
-    if (held_as_double(type)) shadow_reals_[s] = reals_[s];
-    else if (held_narrow(type)) shadow_narrow_[s] = narrow_[s];
-    else shadow_ints_[s] = ints_[s];
-  }
-}
-
-void FmuInstance::remember(const Typed& typed) {
-  for (const auto t : typed.used) remember(typed.of(t), t);
 }
 
 // A fixed parameter takes its value at initialisation only (FMI 2.0 section
@@ -155,26 +164,28 @@ void FmuInstance::push_values() {
   if (!anything_set()) return;  // the common step: nothing for the FMU
   refuse_fixed_changes();
   const bool inputs = changed(m.continuous_inputs, ValueType::real);
-  if (inputs) {
-    set(m.continuous_inputs, ValueType::real);
-    remember(m.continuous_inputs, ValueType::real);
-  }
+  const bool discrete = changed(m.discrete_inputs), tunable = changed(m.tunable);
+  if (inputs) set(m.continuous_inputs, ValueType::real);
   if (!model_exchange()) {
-    if (changed(m.discrete_inputs)) set_all(m.discrete_inputs);
-    if (changed(m.tunable)) set_all(m.tunable);
-    remember(m.discrete_inputs);
-    remember(m.tunable);
-    return;
+    if (discrete) set_all(m.discrete_inputs);
+    if (tunable) set_all(m.tunable);
+  } else {
+    if (inputs) me_->inputs_set();
+    if (discrete || tunable) {
+      me_->in_event_mode([&] {
+        set_all(m.discrete_inputs);
+        set_all(m.tunable);
+      });
+    }
   }
-  if (inputs) me_->inputs_set();
-  if (changed(m.discrete_inputs) || changed(m.tunable)) {
-    me_->in_event_mode([&] {
-      set_all(m.discrete_inputs);
-      set_all(m.tunable);
-    });
-    remember(m.discrete_inputs);
-    remember(m.tunable);
-  }
+  remember_settable();  // all of it is the FMU's now (a changed fixed one was refused above)
+}
+
+void FmuInstance::remember_settable() noexcept {
+  const auto& m = model_.map;
+  std::copy_n(reals_.begin(), m.settable_reals, shadow_reals_.begin());
+  std::copy_n(ints_.begin(), m.settable_ints, shadow_ints_.begin());
+  std::copy_n(narrow_.begin(), m.settable_narrow, shadow_narrow_.begin());
 }
 
 void FmuInstance::read_values() {

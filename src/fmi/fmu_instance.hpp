@@ -37,8 +37,7 @@ class FmuInstance {
   [[nodiscard]] bool anything_set() const noexcept;
   [[nodiscard]] bool changed(const RefList& list, ValueType type) const;
   [[nodiscard]] bool changed(const Typed& typed) const;
-  void remember(const RefList& list, ValueType type);
-  void remember(const Typed& typed);
+  void remember_settable() noexcept;
   void push_values();
   void read_values();
   void refuse_fixed_changes() const;

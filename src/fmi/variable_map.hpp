@@ -24,11 +24,15 @@ struct Exposed {
   std::size_t slot;  // into the reals (held_as_double), the narrow slots (held_narrow) or the ints
 };
 
-// Value references and the slots their values live in, side by side.
+// Value references and the slots their values live in, side by side;
+// `contiguous` when the slots follow one another, so that a call can read or
+// write the buffer in place.
 struct RefList {
   std::vector<std::uint32_t> vr;
   std::vector<std::size_t> slot;
+  bool contiguous = true;
   void add(std::uint32_t v, std::size_t s) {
+    contiguous = contiguous && (slot.empty() || s == slot.back() + 1);
     vr.push_back(v);
     slot.push_back(s);
   }
@@ -40,12 +44,20 @@ struct RefList {
 struct Typed {
   std::array<RefList, value_type_count> lists;
   std::vector<ValueType> used;
+  // Every slot of the lists, by buffer, for the per-step comparisons.
+  std::vector<std::size_t> real_slots, int_slots, narrow_slots;
   RefList& of(ValueType t) { return lists[static_cast<std::size_t>(t)]; }
   [[nodiscard]] const RefList& of(ValueType t) const { return lists[static_cast<std::size_t>(t)]; }
   void seal() {
     used.clear();
-    for (int t = 0; t < value_type_count; ++t) {
-      if (!lists[static_cast<std::size_t>(t)].vr.empty()) used.push_back(static_cast<ValueType>(t));
+    real_slots.clear(), int_slots.clear(), narrow_slots.clear();
+    for (int i = 0; i < value_type_count; ++i) {
+      const auto t = static_cast<ValueType>(i);
+      const auto& slots = of(t).slot;
+      if (slots.empty()) continue;
+      used.push_back(t);
+      auto& into = held_as_double(t) ? real_slots : held_narrow(t) ? narrow_slots : int_slots;
+      into.insert(into.end(), slots.begin(), slots.end());
     }
   }
 };
