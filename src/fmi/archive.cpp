@@ -74,9 +74,11 @@ fs::path private_folder() {
 
 std::string bytes_text(std::uint64_t n) { return fmt::format("{} bytes", n); }
 
-[[noreturn]] void too_big(const fs::path& fmu, const std::string& name, const std::string& why) {
+// before: refused before anything was written (else the folder goes with the error).
+[[noreturn]] void too_big(const fs::path& fmu, const std::string& name, const std::string& why, bool before) {
   throw Error(ErrorCode::validation, fmu.string() + ": archive entry '" + name + "' " + why +
-                                         " (a zip bomb?); the FMU is refused");
+                                         " (a zip bomb?); the FMU is refused" +
+                                         (before ? "; nothing was extracted" : ""));
 }
 
 // The entry's declared uncompressed size, refused past the limit for one entry.
@@ -88,8 +90,10 @@ std::uint64_t declared_size(zip_t* z, zip_int64_t index, const std::string& name
     throw Error(ErrorCode::parse, fmu.string() + ": archive entry '" + name + "' declares no size");
   }
   if (st.size > limits.entry_bytes) {
-    too_big(fmu, name, "would unpack to " + bytes_text(st.size) + ", more than the limit of " +
-                           bytes_text(limits.entry_bytes) + " for one entry; nothing was extracted");
+    too_big(fmu, name,
+            "would unpack to " + bytes_text(st.size) + ", more than the limit of " + bytes_text(limits.entry_bytes) +
+                " for one entry",
+            true);
   }
   return st.size;
 }
@@ -112,7 +116,7 @@ void write_entry(zip_t* z, zip_int64_t index, const std::string& name, std::uint
     if (n == 0) break;
     written += static_cast<std::uint64_t>(n);
     if (written > declared) {
-      too_big(fmu, name, "unpacks to more than the " + bytes_text(declared) + " its header declares");
+      too_big(fmu, name, "unpacks to more than the " + bytes_text(declared) + " its header declares", false);
     }
     out.write(buffer.data(), n);
   }
@@ -137,8 +141,10 @@ ExtractedFmu extract_fmu(const fs::path& fmu, const ExtractLimits& limits) {
     sizes.push_back(declared_size(z.get(), i, name, fmu, limits));
     total += sizes.back();
     if (total > limits.total_bytes) {
-      too_big(fmu, name, "brings the archive's unpacked size to " + bytes_text(total) + ", more than the limit of " +
-                             bytes_text(limits.total_bytes) + " for an FMU; nothing was extracted");
+      too_big(fmu, name,
+              "brings the archive's unpacked size to " + bytes_text(total) + ", more than the limit of " +
+                  bytes_text(limits.total_bytes) + " for an FMU",
+              true);
     }
     names.push_back(std::move(name));
   }
