@@ -16,6 +16,11 @@ constexpr int max_event_iterations = 1000;  // discrete-state updates of one eve
 constexpr int max_events_per_step = 10000;  // more: the model chatters (Zeno)
 constexpr int max_bisections = 200;
 
+// A state vector is a handful of doubles: a plain loop, not a call to memmove.
+inline void copy_states(const MeIntegrator::State& from, MeIntegrator::State& to) noexcept {
+  for (std::size_t i = 0; i < from.size(); ++i) to[i] = from[i];
+}
+
 std::variant<solve::Euler<MeIntegrator::State>, solve::Heun<MeIntegrator::State>, solve::Rk4<MeIntegrator::State>>
 make_stepper(Method m, const MeIntegrator::State& prototype) {
   switch (m) {
@@ -29,13 +34,31 @@ make_stepper(Method m, const MeIntegrator::State& prototype) {
 }  // namespace
 
 MeIntegrator::MeIntegrator(FmuCalls& fmu, std::size_t states, std::size_t indicators, Method method,
-                           double event_tolerance_s)
-    : fmu_(fmu), stepper_(make_stepper(method, State(states))), tolerance_(event_tolerance_s), x_(states),
-      x0_(states), x1_(states), z_(indicators), z1_(indicators), zm_(indicators), xm_(states) {}
+                           double event_tolerance_s, bool completed_needed)
+    : fmu_(fmu), stepper_(make_stepper(method, State(states))), tolerance_(event_tolerance_s),
+      completed_needed_(completed_needed), x_(states),
+      x0_(states), x1_(states), z_(indicators), z1_(indicators), zm_(indicators), xm_(states),
+      states_given_(states) {}
+
+bool MeIntegrator::completed_step(bool& terminate) {
+  terminate = false;
+  return completed_needed_ && fmu_.completed_integrator_step(terminate);
+}
 
 void MeIntegrator::start(double t) {
   t_ = t;
   fmu_.now_s = t;
+  fmu_.get_states(x_);
+  time_given_ = t;  // the FMU's time from initialisation
+  states_given_ = x_;
+  pending_ = true;
+}
+
+// The event the FMU waits in (event mode) is handled now.
+void MeIntegrator::settle_pending() {
+  if (!pending_) return;
+  pending_ = false;
+  fmu_.now_s = t_;
   event_iteration();
 }
 
@@ -59,6 +82,7 @@ void MeIntegrator::event_iteration() {
   }
   fmu_.enter_continuous_time_mode();
   fmu_.get_states(x_);
+  std::copy(x_.begin(), x_.end(), states_given_.begin());  // what it holds now (a reinitialisation)
   fmu_.get_indicators(z_);
 }
 
@@ -70,41 +94,48 @@ void MeIntegrator::handle_event() {
 
 void MeIntegrator::in_event_mode(const std::function<void()>& set) {
   fmu_.now_s = t_;
+  if (pending_) {  // already in event mode: the iteration follows at the advance
+    set();
+    return;
+  }
   fmu_.enter_event_mode();
   set();
   event_iteration();
 }
 
 void MeIntegrator::states_edited() {
-  fmu_.now_s = t_;
-  fmu_.set_time(t_);
-  fmu_.set_states(x_);
+  // Continuous states are set in continuous-time mode only (FMI 2.0 section
+  // 3.2.3, FMI 3.0 section 3.2): a waiting event is handled first.
+  const State edited = x_;
+  settle_pending();
+  x_ = edited;
+  to_time(t_);
+  fmu_.set_states(x_);  // always: the edit is news to the FMU
+  std::copy(x_.begin(), x_.end(), states_given_.begin());
   fmu_.get_indicators(z_);
 }
 
 void MeIntegrator::inputs_set() {
-  if (z_.empty()) return;
+  if (z_.empty() || pending_) return;  // a waiting event re-reads the indicators
   fmu_.get_indicators(z1_);
   if (crossed(z_, z1_)) handle_event();
   else z_.swap(z1_);
 }
 
 void MeIntegrator::step_from(const State& from, State& to, double t, double h) {
-  std::copy(from.begin(), from.end(), to.begin());
+  copy_states(from, to);
   auto system = [this](const State& x, State& dxdt, double time) {
-    fmu_.now_s = time;
-    fmu_.set_time(time);
-    fmu_.set_states(x);
+    to_time(time);
+    to_states(x);
     fmu_.get_derivatives(dxdt);
   };
   std::visit([&](auto& s) { s.do_step(system, to, t, h); }, stepper_);
 }
 
 void MeIntegrator::evaluate_indicators(double t, const State& x, State& z) {
-  fmu_.now_s = t;
-  fmu_.set_time(t);
-  fmu_.set_states(x);
-  fmu_.get_indicators(z);
+  to_time(t);
+  to_states(x);
+  if (!z.empty()) fmu_.get_indicators(z);  // none declared: no call
 }
 
 // FMI 2.0 section 3.1 and FMI 3.0 section 3.1: an event when an indicator
@@ -137,6 +168,7 @@ double MeIntegrator::locate(double t, double h, State& x_event) {
 }
 
 void MeIntegrator::advance(double t_end) {
+  settle_pending();
   const double eps = 1e-12 * std::max(1.0, std::abs(t_end));
   for (int n = 0; t_ < t_end - eps; ++n) {
     if (n == max_events_per_step) {
@@ -155,7 +187,7 @@ void MeIntegrator::advance(double t_end) {
       handle_event();
       continue;
     }
-    std::copy(x_.begin(), x_.end(), x0_.begin());
+    copy_states(x_, x0_);
     step_from(x0_, x1_, t_, stop - t_);
     evaluate_indicators(stop, x1_, z1_);
     bool terminate = false;
@@ -164,7 +196,7 @@ void MeIntegrator::advance(double t_end) {
       t_ += h;
       fmu_.now_s = t_;
       evaluate_indicators(t_, x_, z1_);
-      (void)fmu_.completed_integrator_step(terminate);
+      (void)completed_step(terminate);
       if (terminate) terminated();
       handle_event();
       continue;
@@ -172,10 +204,17 @@ void MeIntegrator::advance(double t_end) {
     t_ = stop;
     x_.swap(x1_);
     z_.swap(z1_);
-    const bool step_event = fmu_.completed_integrator_step(terminate);
+    const bool step_event = completed_step(terminate);
     if (terminate) terminated();
     if (timed) next_defined_ = false;
-    if (timed || step_event) handle_event();
+    if (!timed && !step_event) continue;
+    if (t_ >= t_end - eps) {  // on the period's end: after the next period's inputs are set
+      ++events_;
+      fmu_.enter_event_mode();
+      pending_ = true;
+      break;
+    }
+    handle_event();
   }
   t_ = t_end;
 }

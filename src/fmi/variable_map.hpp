@@ -1,9 +1,11 @@
 // How an FMU's variables become Cadmus plant variables: kind from causality
 // and variability (docs/fmi.md has the table), storage slots in the plant's
-// own buffers (doubles for reals, int32 for integers and booleans), and the
+// own buffers (doubles for reals, int32 for integers and booleans, a slot of
+// its own type for each of FMI 3's other numeric types), and the
 // value-reference lists each phase of a step sets or gets in one call.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -19,38 +21,55 @@ struct Exposed {
   plant::Kind kind;
   ValueType type;
   double min, max;
-  std::size_t slot;  // into the reals (held_as_double) or the ints
+  std::size_t slot;  // into the reals (held_as_double), the narrow slots (held_narrow) or the ints
 };
 
-// Value references and the slots their values live in, side by side.
+// Value references and the slots their values live in, side by side;
+// `contiguous` when the slots follow one another, so that a call can read or
+// write the buffer in place.
 struct RefList {
   std::vector<std::uint32_t> vr;
   std::vector<std::size_t> slot;
+  bool contiguous = true;
   void add(std::uint32_t v, std::size_t s) {
+    contiguous = contiguous && (slot.empty() || s == slot.back() + 1);
     vr.push_back(v);
     slot.push_back(s);
   }
 };
 
-// One RefList per storage type.
+// One RefList per value type, indexed by ValueType; `used` lists the types
+// that have any (seal() after the last add), so that what runs every step
+// visits only those.
 struct Typed {
-  RefList real, integer, boolean, int64;
-  RefList& of(ValueType t) {
-    switch (t) {
-      case ValueType::real: return real;
-      case ValueType::integer: return integer;
-      case ValueType::boolean: return boolean;
-      case ValueType::int64: break;
+  std::array<RefList, value_type_count> lists;
+  std::vector<ValueType> used;
+  // Every slot of the lists, by buffer, for the per-step comparisons.
+  std::vector<std::size_t> real_slots, int_slots, narrow_slots;
+  RefList& of(ValueType t) { return lists[static_cast<std::size_t>(t)]; }
+  [[nodiscard]] const RefList& of(ValueType t) const { return lists[static_cast<std::size_t>(t)]; }
+  void seal() {
+    used.clear();
+    real_slots.clear(), int_slots.clear(), narrow_slots.clear();
+    for (int i = 0; i < value_type_count; ++i) {
+      const auto t = static_cast<ValueType>(i);
+      const auto& slots = of(t).slot;
+      if (slots.empty()) continue;
+      used.push_back(t);
+      auto& into = held_as_double(t) ? real_slots : held_narrow(t) ? narrow_slots : int_slots;
+      into.insert(into.end(), slots.begin(), slots.end());
     }
-    return int64;
   }
 };
 
 struct VariableMap {
   std::vector<Exposed> variables;
-  std::size_t reals = 0, ints = 0;
+  std::size_t reals = 0, ints = 0, narrow = 0;
+  // The inputs and parameters hold the first slots of each buffer.
+  std::size_t settable_reals = 0, settable_ints = 0, settable_narrow = 0;
   std::vector<double> real_start;       // the buffers' first values
   std::vector<std::int32_t> int_start;
+  std::vector<std::uint64_t> narrow_start;
   RefList continuous_inputs;  // reals set in continuous-time mode
   Typed discrete_inputs;      // set in event mode (Model Exchange)
   Typed tunable;              // parameters settable during the run
