@@ -126,7 +126,7 @@ else
   run_cadmus 1khz; run_peer 1khz 1000; run_peer 10khz 100; run_cadmus 10khz
 fi
 
-/usr/bin/python3 - "$out" "$pm_qos" <<'EOF'
+/usr/bin/python3 - "$out" "$pm_qos" "$repo/bench" <<'EOF'
 import json
 import os
 import sys
@@ -136,41 +136,18 @@ TARGET = 1.2  # Cadmus's p99.9 at most 1.2 x cyclictest's
 PERIOD_US = {"1khz": 1000, "10khz": 100}
 
 
+sys.path.insert(0, sys.argv[3])
+import latency_figures
+
+
 def cadmus(rate):
-    """{p50, p99, p999, max} in us, overruns, skipped, compute p99.9, or None."""
     path = os.path.join(out, f"cadmus_{rate}.json")
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        d = json.load(f)
-    lat = d["latency"]
-    return {"status": d["status"], "count": lat["count"], "p50": lat["p50_ns"] / 1e3,
-            "p99": lat["p99_ns"] / 1e3, "p999": lat["p999_ns"] / 1e3, "max": lat["max_ns"] / 1e3,
-            "overruns": d["overruns"], "skipped": d["missed_periods"],
-            "compute_p999": d["compute"]["p999_ns"] / 1e3}
+    return latency_figures.cadmus(path) if os.path.exists(path) else None
 
 
 def cyclictest(rate):
-    """The same figures from cyclictest's 1 us histogram: the upper edge (v + 1 us) of the bin
-    holding each quantile, like Cadmus's 100 ns bins; its max when the quantile overflowed."""
     path = os.path.join(out, f"cyclictest_{rate}.json")
-    if not os.path.exists(path):
-        return None
-    with open(path) as f:
-        t = json.load(f)["thread"]["0"]
-    hist = sorted((int(k), v) for k, v in t["histogram"].items())
-    n = t["cycles"]
-    def q(p):
-        seen = 0
-        for us, count in hist:
-            seen += count
-            if seen >= p * n:
-                return us + 1.0
-        return float(t["max"])  # in the overflow beyond the histogram
-    period_us = PERIOD_US[rate]
-    late = n - sum(count for us, count in hist if us < period_us)  # overflows included
-    return {"count": n, "p50": q(0.5), "p99": q(0.99), "p999": q(0.999), "max": float(t["max"]),
-            "late": late}
+    return latency_figures.cyclictest(path, PERIOD_US[rate]) if os.path.exists(path) else None
 
 
 print()

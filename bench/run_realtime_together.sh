@@ -62,7 +62,7 @@ for ((i = 1; i <= runs; ++i)); do
 done
 ((long > 0)) && together long_20khz 20khz "$long"
 
-/usr/bin/python3 - "$out" <<'EOF'
+/usr/bin/python3 - "$out" "$repo/bench" <<'EOF'
 import glob
 import json
 import os
@@ -73,32 +73,8 @@ TARGET = 1.2
 PERIOD_US = {"1khz": 1000, "10khz": 100, "20khz": 50}
 
 
-def load(path):
-    with open(path) as f:
-        return json.load(f)
-
-
-def cyclictest(path, period_us):
-    t = load(path)["thread"]["0"]
-    hist = sorted((int(k), v) for k, v in t["histogram"].items())
-    n = t["cycles"]
-    def q(p):
-        seen = 0
-        for us, count in hist:
-            seen += count
-            if seen >= p * n:
-                return us + 1.0  # the bin's upper edge, as Cadmus's quantiles
-        return float(t["max"])
-    late = n - sum(count for us, count in hist if us < period_us)
-    return {"n": n, "p50": q(0.5), "p99": q(0.99), "p999": q(0.999), "max": float(t["max"]), "late": late}
-
-
-def cadmus(path):
-    d = load(path)
-    lat = d["latency"]
-    return {"status": d["status"], "n": lat["count"], "p50": lat["p50_ns"] / 1e3, "p99": lat["p99_ns"] / 1e3,
-            "p999": lat["p999_ns"] / 1e3, "max": lat["max_ns"] / 1e3, "overruns": d["overruns"],
-            "skipped": d["missed_periods"], "compute_p999": d["compute"]["p999_ns"] / 1e3}
+sys.path.insert(0, sys.argv[2])
+from latency_figures import cadmus, cyclictest
 
 
 rows, verdicts = [], {}
@@ -114,9 +90,9 @@ for c_path in sorted(glob.glob(os.path.join(out, "*_cadmus.json"))):
 print(f"\nwake-up latency after each deadline, us, both programs at once; {out}")
 print(f"  {'run':<12} {'program':<10} {'samples':>9} {'p50':>6} {'p99':>6} {'p99.9':>7} {'max':>8}  late    skipped")
 for name, rate, c, k in rows:
-    print(f"  {name:<12} {'cadmus':<10} {c['n']:>9} {c['p50']:>6.1f} {c['p99']:>6.1f} {c['p999']:>7.1f} {c['max']:>8.1f}"
+    print(f"  {name:<12} {'cadmus':<10} {c['count']:>9} {c['p50']:>6.1f} {c['p99']:>6.1f} {c['p999']:>7.1f} {c['max']:>8.1f}"
           f"  {c['overruns']:>13} {c['skipped']:>7}  ({c['status']}; compute p99.9 {c['compute_p999']:.1f} us)")
-    print(f"  {'':<12} {'cyclictest':<10} {k['n']:>9} {k['p50']:>6.1f} {k['p99']:>6.1f} {k['p999']:>7.1f} {k['max']:>8.1f}"
+    print(f"  {'':<12} {'cyclictest':<10} {k['count']:>9} {k['p50']:>6.1f} {k['p99']:>6.1f} {k['p999']:>7.1f} {k['max']:>8.1f}"
           f"  {k['late']:>13}       -  (late: woke a period or more after the deadline)")
 print("ratios cadmus / cyclictest, p99.9 (target <= %.1f in every run)" % TARGET)
 summary = {}
