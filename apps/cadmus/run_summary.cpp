@@ -25,6 +25,12 @@ std::string timing(const run::RunReport& r) {
                        w.quantile_ns(0.5) / 1e3, w.quantile_ns(0.99) / 1e3, w.quantile_ns(0.999) / 1e3,
                        w.max_ns() / 1e3, r.overruns, r.overrun_policy, r.missed_periods);
   }
+  if (r.cycle.count() > 0) {
+    const auto& k = r.cycle;
+    out += fmt::format("  controller cycle: p50 {:.1f} us, p99 {:.1f} us, p99.9 {:.1f} us, max {:.1f} us\n",
+                       k.quantile_ns(0.5) / 1e3, k.quantile_ns(0.99) / 1e3, k.quantile_ns(0.999) / 1e3,
+                       k.max_ns() / 1e3);
+  }
   return out;
 }
 

@@ -103,6 +103,7 @@ std::string status_json(const run::LiveStatus& s, const MonitorCounters& counter
               {"status", run_status_name(status)},
               {"compute", histogram_json(s.compute)},
               {"latency", histogram_json(s.latency)},
+              {"cycle", histogram_json(s.cycle)},
               {"monitor",
                {{"records", counters.records},
                 {"frames", counters.frames},

@@ -300,6 +300,13 @@ Executive::Next Executive::next(const Hold& hold) {
 
 bool Executive::step_once(RunResult& result) {
   const std::int64_t start = monotonic_ns();
+  if (options_.clock.mode == scenario::ClockMode::lockstep) {  // the controller's period, as it ran
+    if (last_step_start_ns_ >= 0) {
+      result.cycle.add(start - last_step_start_ns_);
+      if (options_.live) options_.live->cycle.add(start - last_step_start_ns_);
+    }
+    last_step_start_ns_ = start;
+  }
   apply_commands();
   const std::int64_t k = plant_.step_index();
   for (auto& d : scenario_.disturbances) d.target.set(d.scale * d.source->sample(k));

@@ -45,6 +45,7 @@ struct RunResult {
   double wall_s = 0.0;
   DurationHistogram compute;  // per step: commands in to record out
   DurationHistogram latency;  // realtime/scaled: wake-up after the deadline
+  DurationHistogram cycle;    // lockstep: the controller's cycle, one step's start to the next
   std::uint64_t overruns = 0;        // steps that ended after the next deadline
   std::uint64_t missed_periods = 0;  // periods skipped by the skip policy
   std::uint64_t lost_records = 0;
@@ -150,6 +151,7 @@ class Executive {
   bool single_step_ = false;
   bool clock_started_ = false;       // realtime/scaled: the first commands have come
   std::int64_t controller_check_ns_ = 0;  // when controller_ended() looks next
+  std::int64_t last_step_start_ns_ = -1;  // lockstep: for the controller's cycle time
   bool stop_requested_ = false;
   std::int64_t run_start_ns_ = 0;
   std::int64_t pace_anchor_ns_ = -1;  // paced lockstep: wall time at pace_anchor_s_

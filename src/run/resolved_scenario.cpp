@@ -295,8 +295,14 @@ void Resolver::events(ResolvedScenario& r) {
         const auto it = std::find_if(r.sensors.begin(), r.sensors.end(),
                                      [&](const auto& s) { return s.register_id == a.register_id; });
         if (it == r.sensors.end()) {
-          d_.error(e.where, "event: register " + std::to_string(a.register_id) +
-                                " is not a sensor register of this scenario");
+          // A sensor register whose own line failed has said so already: no second error.
+          const bool declared = std::any_of(spec_.link.registers.begin(), spec_.link.registers.end(), [&](const auto& b) {
+            return b.spec.id == a.register_id && b.spec.direction == link::Direction::sensor;
+          });
+          if (!declared) {
+            d_.error(e.where, "event: register " + std::to_string(a.register_id) +
+                                  " is not a sensor register of this scenario");
+          }
           continue;
         }
         ra.index = static_cast<std::size_t>(it - r.sensors.begin());

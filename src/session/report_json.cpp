@@ -34,7 +34,8 @@ std::string timing_json(const RunReport& r) {
                {"missed_periods", r.missed_periods},
                {"lost_records", r.lost_records()},
                {"compute", histogram(r.compute)},
-               {"latency", histogram(r.latency)}});
+               {"latency", histogram(r.latency)},
+               {"cycle", histogram(r.cycle)}});
 }
 
 std::string score_json(const RunReport& r) {

@@ -13,6 +13,7 @@ void fill_report(Session::Impl& s, const run::RunResult& result) {
   r.wall_s = result.wall_s;
   r.compute = result.compute;
   r.latency = result.latency;
+  r.cycle = result.cycle;
   r.overruns = result.overruns;
   r.missed_periods = result.missed_periods;
   r.commands_applied = result.commands_applied;

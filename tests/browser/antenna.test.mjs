@@ -36,6 +36,14 @@ test('the antenna demo: the monitor shows the pass, the run finishes on the set'
   await page.waitForSelector('#score-panel:not([hidden]) tr[data-score="mean_signal"]', { timeout: 120_000 });
   const shown = await page.textContent('#score-table tr[data-score="mean_signal"] td');
   assert.match(shown, /^9\.9\d* V$/);
+  // The run has ended: the page says how, keeps its score, and its run controls are disabled.
+  await page.waitForFunction(() => document.querySelector('#run-state').textContent.startsWith('ended: finished'),
+    null, { timeout: 30_000 });
+  for (const id of ['#btn-pause', '#btn-resume', '#btn-step', '#btn-stop', '#btn-set', '#btn-fault']) {
+    assert.equal(await page.isDisabled(id), true, `${id} still enabled after the end`);
+  }
+  // A lockstep run waits for its controller: the page shows the controller's cycle time.
+  assert.match(await page.textContent('#hist-latency-title'), /Controller's cycle/);
   await page.screenshot({ path: path.join(out, 'monitor-antenna-score.png'), fullPage: true });
   assert.deepEqual(problems, [], 'no script errors on the page');
 

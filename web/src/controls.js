@@ -32,6 +32,14 @@ export class Controls {
     return r;
   }
 
+  // The run has ended: nothing the controls send could act on it any more.
+  disable() {
+    for (const id of ['btn-pause', 'btn-resume', 'btn-step', 'btn-stop', 'btn-set', 'btn-offset', 'btn-scale', 'btn-fault']) {
+      const button = document.getElementById(id);
+      if (button) button.disabled = true;
+    }
+  }
+
   bindRunControls() {
     const on = (id, command) => document.getElementById(id).addEventListener('click', () => this.send({ command }));
     on('btn-pause', 'pause');

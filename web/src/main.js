@@ -16,11 +16,13 @@ import { View3D } from './view3d/view3d.js';
 
 const $ = (id) => document.getElementById(id);
 
+// After the end the page keeps the run's last values, plots and score, says how it
+// ended (also once the server has gone), and its run controls are disabled.
 function showRunState(s, connected) {
   const pill = $('run-state');
   let text = 'waiting for the first step';
-  if (!connected) text = 'disconnected';
-  else if (s?.ended) text = `ended: ${s.status}`;
+  if (s?.ended) text = `ended: ${s.status}${connected ? '' : ' (the monitor has closed; the last values stay)'}`;
+  else if (!connected) text = 'disconnected';
   else if (s?.paused) text = 'paused';
   else if (s?.running) text = 'running';
   pill.textContent = text;
@@ -80,7 +82,7 @@ async function start() {
   $('btn-live').addEventListener('click', () => plots.live());
 
   const controls = new Controls(layout, latestOf);
-  const timing = new TimingPanel($('timing-table').tBodies[0], $('hist-compute'), $('hist-latency'));
+  const timing = new TimingPanel($('timing-table').tBodies[0], $('hist-compute'), $('hist-latency'), $('hist-latency-title'));
   const score = new ScorePanel($('score-panel'), $('score-table').tBodies[0]);
   const events = new EventList($('event-list'));
   // The scenario names the 3D view (monitor.view); none is named: no 3D panel at all.
@@ -114,6 +116,7 @@ async function start() {
       lastStatus = s;
       connected = true;
       showRunState(s, true);
+      if (s.ended) controls.disable();
       timing.update(s);
       score.update(s);
     },

@@ -41,10 +41,11 @@ export function drawHistogram(canvas, counts) {
 }
 
 export class TimingPanel {
-  constructor(table, computeCanvas, latencyCanvas) {
+  constructor(table, computeCanvas, latencyCanvas, latencyTitle) {
     this.table = table;
     this.computeCanvas = computeCanvas;
     this.latencyCanvas = latencyCanvas;
+    this.latencyTitle = latencyTitle;
     this.previous = null; // the last status, for the steps per second between two of them
   }
 
@@ -81,6 +82,9 @@ export class TimingPanel {
       }),
     );
     drawHistogram(this.computeCanvas, s.compute.counts);
-    drawHistogram(this.latencyCanvas, s.latency.counts);
+    // A lockstep run waits for its controller, not for a deadline: its cycle is what there is to see.
+    const lockstep = s.cycle && s.cycle.counts.some((c) => c > 0);
+    this.latencyTitle.textContent = lockstep ? "Controller's cycle (one step's start to the next)" : 'Wake-up latency';
+    drawHistogram(this.latencyCanvas, lockstep ? s.cycle.counts : s.latency.counts);
   }
 }

@@ -36,6 +36,7 @@ struct LiveStatus {
   std::atomic<RunStatus> status{RunStatus::running};  // why it ended, once it has
   LiveHistogram compute;                  // per step
   LiveHistogram latency;                  // realtime/scaled wake-up after the deadline
+  LiveHistogram cycle;                    // lockstep: from one step's start to the next
 };
 
 }  // namespace cadmus::run

@@ -52,6 +52,7 @@ struct RunReport {
   std::uint64_t seed = 0;
   DurationHistogram compute;  // per step: commands in to record out
   DurationHistogram latency;  // realtime and scaled: wake-up after the deadline
+  DurationHistogram cycle;    // lockstep: the controller's cycle, one step's start to the next
   std::uint64_t overruns = 0;        // steps that ended after the next deadline
   std::uint64_t missed_periods = 0;  // periods skipped by the skip policy
   std::string overrun_policy;        // "skip" or "catch_up"
