@@ -75,8 +75,13 @@ std::string storage_type(const Declaration& d) {
   return "std::array<" + element + ", " + std::to_string(d.length) + ">";
 }
 
+bool positive_zero(double v) { return v == 0.0 && !std::signbit(v); }
+
+// An array of zeros (what `length` alone gives) is value-initialised: its
+// source stays one line however long the array is.
 std::string initial_value(const Declaration& d) {
   if (!d.is_array) return cpp_literal(d.initial.empty() ? 0.0 : d.initial[0], d.type);
+  if (std::all_of(d.initial.begin(), d.initial.end(), positive_zero)) return "{}";
   std::string s = "{";
   for (std::size_t i = 0; i < d.initial.size(); ++i) {
     s += (i ? ", " : "") + cpp_literal(d.initial[i], d.type);

@@ -56,6 +56,8 @@ class Parser : private YamlReader {
   void parse_section(const YAML::Node& n, Kind kind, std::vector<Declaration>& out);
   Declaration parse_declaration(const YAML::Node& key, const YAML::Node& value, Kind kind);
   void parse_values(const YAML::Node& n, const YAML::Node* length, Declaration& d);
+  std::optional<std::size_t> array_length(const YAML::Node& n, const std::string& context);
+  void check_total(const PlantSpec& spec, const YAML::Node& root);
   void parse_models(const YAML::Node& n, std::vector<ModelDeclaration>& out);
   void parse_derivatives(const YAML::Node& n, std::vector<Derivative>& out);
   void parse_outputs(const YAML::Node& n, std::vector<Output>& out);
@@ -89,6 +91,38 @@ void Parser::parse(const YAML::Node& root, PlantSpec& spec) {
   if (const auto n = root["algebraic"]) spec.algebraic = code(n, "algebraic");
   if (const auto n = root["pre_solve"]) spec.pre_solve = code(n, "pre_solve");
   if (const auto n = root["post_solve"]) spec.post_solve = code(n, "post_solve");
+  check_total(spec, root);
+}
+
+// A `length` within max_array_length, or nullopt with the problem named there.
+std::optional<std::size_t> Parser::array_length(const YAML::Node& n, const std::string& context) {
+  const auto text = scalar(n, "length of " + context);
+  if (!text) return std::nullopt;
+  std::string problem;
+  const auto v = parse_value(*text, plant::Type::u64, problem);
+  if (!v || *v < 1) {
+    error(n, "length of " + context + " must be a positive integer, got '" + *text + "'");
+    return std::nullopt;
+  }
+  if (*v > static_cast<double>(max_array_length)) {
+    error(n, "length of " + context + " is " + *text + ", above the limit of " +
+                 std::to_string(max_array_length) + " elements an array may have");
+    return std::nullopt;
+  }
+  return static_cast<std::size_t>(*v);
+}
+
+// Arrays each within their limit can still add up to more than a plant holds.
+void Parser::check_total(const PlantSpec& spec, const YAML::Node& root) {
+  std::size_t total = spec.outputs.size();
+  for (const auto* section : {&spec.states, &spec.inputs, &spec.disturbances, &spec.constants,
+                              &spec.parameters, &spec.variables}) {
+    for (const auto& d : *section) total += d.length;
+  }
+  if (total > max_plant_values) {
+    error(root, "the plant declares " + std::to_string(total) + " values, above the limit of " +
+                    std::to_string(max_plant_values) + " (every element of every array counts)");
+  }
 }
 
 void Parser::parse_solver(const YAML::Node& n, Solver& s) {
@@ -171,8 +205,8 @@ Declaration Parser::parse_declaration(const YAML::Node& key, const YAML::Node& v
   if (const auto v = value[value_field]) {
     parse_values(v, length ? &length : nullptr, d);
   } else if (length) {
-    if (auto n = positive_integer(length, "length of " + context)) {
-      d.length = static_cast<std::size_t>(*n);
+    if (auto n = array_length(length, context)) {
+      d.length = *n;
       d.is_array = true;
       d.initial.assign(d.length, 0.0);
     }
@@ -185,13 +219,18 @@ Declaration Parser::parse_declaration(const YAML::Node& key, const YAML::Node& v
 // A scalar for a scalar, a list for an array; `length`, when given, must match.
 void Parser::parse_values(const YAML::Node& n, const YAML::Node* length, Declaration& d) {
   const std::string context = kind_word(d.kind) + " '" + d.name + "'";
-  std::optional<int> declared;
-  if (length) declared = positive_integer(*length, "length of " + context);
+  std::optional<std::size_t> declared;
+  if (length) declared = array_length(*length, context);
   std::vector<YAML::Node> items;
   if (n.IsSequence()) {
     for (const auto& item : n) items.push_back(item);
     d.is_array = true;
-    if (declared && static_cast<std::size_t>(*declared) != items.size()) {
+    if (items.size() > max_array_length) {
+      error(n, context + " has " + std::to_string(items.size()) + " values, above the limit of " +
+                   std::to_string(max_array_length) + " elements an array may have");
+      return;
+    }
+    if (declared && *declared != items.size()) {
       error(n, "array length mismatch: " + context + " has length " + std::to_string(*declared) +
                    " but " + std::to_string(items.size()) + " values");
     }

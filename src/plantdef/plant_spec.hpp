@@ -3,6 +3,7 @@
 // directives can point the user back at their own file.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
@@ -11,6 +12,16 @@
 #include "diagnostics.hpp"
 
 namespace cadmus::plantdef {
+
+// Sizes a plant file may declare (docs/plant-format.md). Every value becomes a
+// member of the generated plant, a column of its recording and a field of the
+// monitor's layout, so a length that only a typo makes (1e8) is refused when
+// the file is checked, before anything of that size is allocated.
+inline constexpr std::size_t max_array_length = 65536;    // elements of one array
+inline constexpr std::size_t max_plant_values = 262144;   // values of all declarations
+// The cache names a built plant's folder "<name>-<16 hex digits>"; a name this
+// long keeps it well inside a file name's 255 bytes.
+inline constexpr std::size_t max_plant_name_length = 128;
 
 // C++ written by the user: an expression or a block of statements.
 struct Code {

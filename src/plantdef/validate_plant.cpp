@@ -39,6 +39,11 @@ void check_plant_name(const PlantSpec& spec, Diagnostics& d) {
     d.error({1, 1}, "the plant needs a 'name' (a C++ name such as spindle_drive)");
   } else if (const auto problem = name_problem(spec.name); !problem.empty()) {
     d.error(spec.name_at, "plant name " + problem);
+  } else if (spec.name.size() > max_plant_name_length) {
+    d.error(spec.name_at, "plant name is " + std::to_string(spec.name.size()) +
+                              " characters long, above the limit of " +
+                              std::to_string(max_plant_name_length) +
+                              " (it names the built plant's folder in the cache)");
   }
 }
 

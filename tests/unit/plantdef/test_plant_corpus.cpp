@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "scenario/parse_scenario.hpp"
+#include "plantdef/generate_plant.hpp"
 #include "plantdef/parse_plant.hpp"
 
 namespace fs = std::filesystem;
@@ -79,3 +80,34 @@ TEST(PlantCorpus, AMissingFileIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// The C++ generated for a plant with one array of zeros of `length` elements.
+std::string generated_with_array(std::size_t length) {
+  const auto file = fs::path(CADMUS_BINARY_DIR) / "tests" / "array_of_zeros.yaml";
+  fs::create_directories(file.parent_path());
+  std::ofstream(file) << "name: arrays\nsolver: {method: rk4, step: 0.001}\nstates:\n  x: 0\n"
+                         "variables:\n  history: {type: uint16, length: " << length << "}\n"
+                         "derivatives:\n  x: -x\n";
+  cadmus::plantdef::Diagnostics d(file.string());
+  cadmus::plantdef::PlantSpec spec;
+  EXPECT_TRUE(cadmus::plantdef::check_plant(file, d, spec)) << d.format();
+  return cadmus::plantdef::generate_plant(spec, "plant.cpp");
+}
+
+}  // namespace
+
+// An array given by its length alone is zeros; its source must not grow with it (it once
+// held one literal per element: 65536 of them for the longest array a plant may have).
+TEST(PlantCorpus, AnArrayOfZerosGeneratesTheSameSourceWhateverItsLength) {
+  const auto short_one = generated_with_array(3);
+  auto long_one = generated_with_array(cadmus::plantdef::max_array_length);
+  EXPECT_NE(long_one.find("std::array<std::uint16_t, 65536> history = std::array<std::uint16_t, 65536>{};"),
+            std::string::npos);
+  // Where the length is written (the storage type, the variable table) is all that differs.
+  for (auto at = long_one.find("65536"); at != std::string::npos; at = long_one.find("65536", at)) {
+    long_one.replace(at, 5, "3");
+  }
+  EXPECT_EQ(long_one, short_one);
+}
