@@ -15,12 +15,17 @@ std::int64_t monotonic_ns() noexcept {
       .count();
 }
 
+// A frame is 3 + 3 x columns doubles: 512 of them for a plant of 100 000 values would be
+// 1.2 GB, so wide frames get a shorter ring (at least 4 frames).
+constexpr std::size_t max_ring_bytes = 32u << 20;
+
 }  // namespace
 
 MonitorSink::MonitorSink(std::size_t columns, std::int64_t period_ns, std::size_t ring_frames)
     : columns_(columns),
       period_ns_(period_ns),
-      ring_(ring_frames, 3 + 3 * columns),
+      ring_(std::min(ring_frames, std::max<std::size_t>(4, max_ring_bytes / ((3 + 3 * columns) * sizeof(double)))),
+            3 + 3 * columns),
       frame_(3 + 3 * columns, 0.0) {
   if (period_ns < 0) {
     throw Error(ErrorCode::invalid_argument,

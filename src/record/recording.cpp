@@ -46,6 +46,15 @@ std::vector<std::size_t> kept_positions(const RecordTarget& target,
   return positions;
 }
 
+// `capacity` records, or as many as `max_ring_bytes` hold when records are wide (a
+// plant of 100 000 values makes 800 kB records: 65536 of them would be 52 GB), but
+// never fewer than a few, so that the writer can fall a little behind.
+std::size_t ring_records(const RecordingOptions& o, std::size_t values) {
+  constexpr std::size_t fewest = 16;
+  const std::size_t fit = o.max_ring_bytes / (values * sizeof(double));
+  return std::min(o.capacity, std::max(fewest, fit));
+}
+
 run::RecordLayout kept_layout(const run::RecordLayout& layout,
                               const std::vector<std::size_t>& positions) {
   run::RecordLayout kept = layout;
@@ -81,7 +90,7 @@ Recording::Recording(RecordTarget target, const run::RecordLayout& layout,
       copy_whole_(options_.variables.empty()),
       input_size_(layout.columns.size() + 1),
       scratch_(selection_.size()),
-      ring_(options_.capacity, selection_.size()),
+      ring_(ring_records(options_, selection_.size()), selection_.size()),
       events_(std::make_unique<run::SpscQueue<run::EventRecord, event_capacity>>()) {
   layout_ = kept_layout(layout, selection_);
   record_.resize(ring_.record_size());

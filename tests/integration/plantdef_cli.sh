@@ -58,6 +58,19 @@ out=$("$cadmus" run "$nan" --offline --duration 5 --quiet --record "$work/nan.cs
 expect_in "state 'y' became inf at t = 1.01 s (step 101); last finite values: y = " "$out"
 [[ $(wc -l <"$work/nan.csv") -eq 102 ]] || fail "the recording must keep the header and the 101 finite samples"
 
+# Arrays at the length limit build at the size of short ones and run with a recording
+# and the monitor (whose rings once took 65536 records of 131074 values: bad_alloc).
+big=$plants/good/array_at_limit.yaml
+out=$("$cadmus" run "$big" --offline --duration 0.01 --quiet --monitor --record "$work/big.csv" 2>&1) ||
+  fail "a plant with arrays at the limit: $out"
+expect_in "recorded 11 steps" "$out"
+[[ $(wc -l <"$work/big.csv") -eq 12 ]] || fail "expected 11 rows and a header in big.csv"
+[[ $(head -1 "$work/big.csv" | tr ',' '\n' | wc -l) -eq $((2 + 2 * 65536 + 1)) ]] ||
+  fail "expected time_s, x, two arrays of 65536 and event as columns"
+[[ $(tail -1 "$work/big.csv" | awk -F, '{print $(NF-1)}') == 10 ]] || fail "counts[65535] is not the step index"
+out=$("$cadmus" check "$plants/bad/37_array_length_above_limit.yaml" 2>&1) && fail "an array of 10^8 passed check"
+expect_in "above the limit of 65536 elements" "$out"
+
 # Every plant the project ships builds and runs.
 for plant in "$plants"/../../scenarios/*/*.yaml; do
   [[ $(basename "$plant") == scenario* ]] && continue

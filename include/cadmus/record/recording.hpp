@@ -37,6 +37,7 @@ struct RecordingOptions {
   std::vector<std::string> variables;
   std::uint64_t every = 1;                        // keep the 1st, (every+1)-th, ... pushed record
   std::size_t capacity = 1 << 16;                 // records the ring holds between writer passes
+  std::size_t max_ring_bytes = 64u << 20;         // fewer records when they are this large
   std::chrono::milliseconds flush_interval{100};  // write and fdatasync at least this often
   std::size_t max_chunk_bytes = 256 * 1024;       // a full chunk is written at once
   MatVersion mat_version = MatVersion::v5;        // of a .mat target's export
