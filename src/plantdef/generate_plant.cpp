@@ -51,6 +51,26 @@ class Emitter {
 
   // The user's text, each line at the line and column it has in the YAML file.
   void code(const Code& c) {
+    user_lines(c);
+    back_to_generated();
+  }
+
+  // `opener`, the user's text, `closer`: the two lines around the text carry the YAML
+  // lines it starts and ends on, so that a message about a bracket the text leaves open
+  // (which the compiler reports at the opener or the closer) points at the text, not at
+  // the generated file, which a failed build does not keep.
+  void wrapped(const std::string& opener, const Code& c, const std::string& closer) {
+    *this << "#line " + std::to_string(c.where.line) + " " + yaml_ + "\n" + opener + "\n";
+    const int last = c.where.line + std::max(user_lines(c), 1) - 1;
+    *this << "#line " + std::to_string(last) + " " + yaml_ + "\n" + closer + "\n";
+    back_to_generated();
+  }
+
+  [[nodiscard]] std::string str() const { return out_.str(); }
+
+ private:
+  // Returns the number of lines written.
+  int user_lines(const Code& c) {
     std::istringstream lines(c.text);
     int i = 0;
     for (std::string line; std::getline(lines, line); ++i) {
@@ -58,12 +78,11 @@ class Emitter {
       *this << std::string(static_cast<std::size_t>(std::max(c.where.column - 1, 0)), ' ') + line +
                    "\n";
     }
-    *this << "#line " + std::to_string(line_ + 1) + " " + generated_ + "\n";
+    return i;
   }
 
-  [[nodiscard]] std::string str() const { return out_.str(); }
+  void back_to_generated() { *this << "#line " + std::to_string(line_ + 1) + " " + generated_ + "\n"; }
 
- private:
   std::string yaml_, generated_;
   std::ostringstream out_;
   int line_ = 1;
@@ -198,11 +217,14 @@ std::string Generator::stepper_type() const {
 void Generator::models() {
   for (const auto& m : spec_.models) {
     const std::string type = m.name + "_type_";
-    e_ << "  using " + type + " =\n";
-    e_.code(m.type);
-    e_ << "      ;\n  " + type + " make_" + m.name + "_() const {\n    return " + type + "(\n";
-    if (m.init.present) e_.code(m.init);
-    e_ << "    );\n  }\n";
+    e_.wrapped("  using " + type + " =", m.type, "      ;");
+    e_ << "  " + type + " make_" + m.name + "_() const {\n";
+    if (m.init.present) {
+      e_.wrapped("    return " + type + "(", m.init, "    );");
+    } else {
+      e_ << "    return " + type + "();\n";
+    }
+    e_ << "  }\n";
     e_ << "  " + type + " " + m.name + " = make_" + m.name + "_();\n";
   }
   e_ << "\n";
@@ -223,9 +245,7 @@ void Generator::derivative_function() {
   for (std::size_t i = 0; i < spec_.states.size(); ++i) {
     for (const auto& dv : spec_.derivatives) {
       if (dv.state != spec_.states[i].name) continue;
-      e_ << "    dxdt_[" + std::to_string(i) + "] = (\n";
-      e_.code(dv.expression);
-      e_ << "    );\n";
+      e_.wrapped("    dxdt_[" + std::to_string(i) + "] = (", dv.expression, "    );");
     }
   }
   e_ << "  }\n\n";
@@ -243,9 +263,7 @@ void Generator::step_hooks() {
   e_ << "  void outputs_([[maybe_unused]] double t) {\n";
   state_bindings("x_", false);
   for (const auto& o : spec_.outputs) {
-    e_ << "    " + o.declaration.name + " = static_cast<double>(\n";
-    e_.code(o.expression);
-    e_ << "    );\n";
+    e_.wrapped("    " + o.declaration.name + " = static_cast<double>(", o.expression, "    );");
   }
   e_ << "  }\n\n";
 }

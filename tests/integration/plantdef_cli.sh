@@ -39,6 +39,14 @@ expect_in "$bad:17:21: error: 'velocity' was not declared in this scope" "$out"
 ls "$CADMUS_CACHE_DIR" | grep -q misspelt && fail "a failed build left a cache entry"
 ls "$CADMUS_CACHE_DIR" | grep -q '^tmp-' && fail "a failed build left a work folder"
 
+# A bracket left open in a model's init: the compiler reports it at the generated
+# code around the init, which #line maps to the init's YAML line too.
+init=$plants/compile_error/init_unbalanced.yaml
+out=$("$cadmus" build "$init" 2>&1) && fail "an init with an open bracket compiled"
+first=$(grep -m1 -E ": (error|warning|note):" <<<"$out")
+[[ $first == "$init:11:"* ]] || fail "the first message is not at the init's YAML line: $out"
+grep -q "plant\.cpp" <<<"$out" && fail "a message points at the generated file: $out"
+
 # A warning is reported at its YAML line, without the generated code's context,
 # and again when the plant comes from the cache; the build still succeeds.
 warned=$plants/warnings/unused_variable.yaml
