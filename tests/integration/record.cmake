@@ -94,6 +94,13 @@ add_test(NAME record_check_format_python
 set_tests_properties(record_check_format_python PROPERTIES
   FIXTURES_REQUIRED record_known LABELS integration)
 
+# The same reader resynchronises after damage as the C++ reader does.
+add_test(NAME record_check_format_python_damaged
+  COMMAND ${CADMUS_PYTHON} ${ref}/record_read_damaged.py ${record_out}/known.log
+          ${record_out}/damaged-python $<TARGET_FILE:cadmus>)
+set_tests_properties(record_check_format_python_damaged PROPERTIES
+  FIXTURES_REQUIRED record_known LABELS integration)
+
 # A damaged chunk inside the log: skipped, named, the end marker found, exit 5.
 add_test(NAME record_damaged_export
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/record_damaged_export.sh $<TARGET_FILE:cadmus>

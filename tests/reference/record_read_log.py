@@ -2,7 +2,10 @@
 """An independent reader of the binary log, written from docs/recording.md
 alone (struct and zlib.crc32, no Cadmus code), checked on the known recording.
 
-usage: record_read_log.py LOG        prints the header and the record count
+A damaged chunk is skipped: the reader resynchronises at the next intact chunk
+and names the gap, as docs/recording.md says (record_read_damaged.py tests it).
+
+usage: record_read_log.py LOG        prints the header, the record count and the gaps
        record_read_log.py LOG --check-known
            also checks every record against record_known_values and that the
            log is complete (end marker with the right counts, nothing after it)
@@ -57,15 +60,66 @@ def read_header(data):
     return header, 16 + length + 4
 
 
+CHUNK_MAGIC = 0x4B4E4843
+
+
+def chunk_problem(data, at, ncol, seq):
+    """None when an intact chunk with sequence number `seq` starts at `at` (any
+    later number when `seq` is None), else what is wrong with it; docs/recording.md
+    "How a reader validates", step 2."""
+    if at + 20 > len(data):
+        return "header cut short"
+    magic, s, ctype, _, count, plen = struct.unpack_from("<IIHHII", data, at)
+    if magic != CHUNK_MAGIC:
+        return "bad magic"
+    if ctype not in (1, 2, 3):
+        return "unknown type"
+    want = {1: count * (ncol + 1) * 8, 2: count * 48, 3: 40}[ctype]
+    if plen != want:
+        return "length disagrees with count"
+    if at + 24 + plen > len(data):
+        return "runs past the end"
+    (crc,) = struct.unpack_from("<I", data, at + 20 + plen)
+    if zlib.crc32(data[at:at + 20 + plen]) != crc:
+        return "checksum mismatch"
+    if seq is not None and s != seq:
+        return "sequence number"
+    return None
+
+
+def next_intact(data, at, ncol, last_seq):
+    """The offset of the next intact chunk after `at` whose sequence number is
+    later than `last_seq`, or None (step 3)."""
+    find = at + 1
+    while True:
+        find = data.find(b"CHNK", find)
+        if find < 0:
+            return None
+        if chunk_problem(data, find, ncol, None) is None:
+            (s,) = struct.unpack_from("<I", data, find + 4)
+            if s > last_seq:
+                return find
+        find += 1
+
+
 def read_chunks(data, at, ncol):
-    records, events, end, seq = [], [], None, 0
-    while at + 24 <= len(data) and end is None:
-        magic, s, ctype, _, count, plen = struct.unpack_from("<IIHHII", data, at)
-        if magic != 0x4B4E4843 or s != seq or at + 24 + plen > len(data):
-            break
-        (crc,) = struct.unpack_from("<I", data, at + 20 + plen)
-        if zlib.crc32(data[at:at + 20 + plen]) != crc:
-            break
+    """Records, events, the end marker, the gaps as (offset, bytes, problem) and the
+    bytes ignored at the end (a cut-short tail, or anything after the end marker)."""
+    records, events, end, gaps, seq = [], [], None, [], 0
+    while at < len(data) and end is None:
+        problem = chunk_problem(data, at, ncol, seq)
+        if problem is not None:
+            found = next_intact(data, at, ncol, seq - 1)
+            if found is None:
+                if problem in ("header cut short", "runs past the end"):
+                    break  # the tail a killed run leaves: ignored, not damage
+                gaps.append((at, len(data) - at, problem))
+                at = len(data)
+                break
+            gaps.append((at, found - at, problem))
+            at = found
+            (seq,) = struct.unpack_from("<I", data, at + 4)
+        _, _, ctype, _, count, plen = struct.unpack_from("<IIHHII", data, at)
         payload = data[at + 20:at + 20 + plen]
         if ctype == 1:
             values = struct.unpack(f"<{count * (ncol + 1)}d", payload)
@@ -76,21 +130,23 @@ def read_chunks(data, at, ncol):
             end = struct.unpack("<QQQQq", payload)
         at += 24 + plen
         seq += 1
-    return records, events, end, len(data) - at
+    return records, events, end, gaps, len(data) - at
 
 
 def main():
     data = open(sys.argv[1], "rb").read()
     header, at = read_header(data)
-    records, events, end, ignored = read_chunks(data, at, len(header["columns"]))
+    records, events, end, gaps, ignored = read_chunks(data, at, len(header["columns"]))
     print(f"{sys.argv[1]}: plant {header['plant']!r}, {len(header['columns'])} columns, "
           f"{len(records)} records, {len(events)} events, end marker {end is not None}, "
-          f"{ignored} bytes ignored")
+          f"{len(gaps)} gaps, {ignored} bytes ignored")
+    for offset, length, problem in gaps:
+        print(f"  gap at offset {offset}: {length} bytes skipped ({problem})")
     if "--check-known" in sys.argv:
         assert [c[0] for c in header["columns"]] == known.NAMES[1:], header["columns"]
         assert [c[1] for c in header["columns"]] == known.UNITS[1:], header["columns"]
         assert header["seed"] == 20100901 and header["step_s"] == 1e-3 and header["every"] == 1
-        assert len(records) == known.RECORDS and ignored == 0
+        assert len(records) == known.RECORDS and ignored == 0 and not gaps, gaps
         assert end is not None and end == (known.RECORDS, 0, len(known.EVENTS), 0, end[4]), end
         assert [(e[0], e[7]) for e in events] == [(10, 0), (10, 1), (2500, 4), (4998, 5)], events
         for k, r in enumerate(records):
