@@ -43,7 +43,7 @@ ls "$CADMUS_CACHE_DIR" | grep -q '^tmp-' && fail "a failed build left a work fol
 # code around the init, which #line maps to the init's YAML line too.
 init=$plants/compile_error/init_unbalanced.yaml
 out=$("$cadmus" build "$init" 2>&1) && fail "an init with an open bracket compiled"
-first=$(grep -m1 -E ": (error|warning|note):" <<<"$out")
+first=$(grep -m1 -E "^[^ ]+:[0-9]+:[0-9]+: (error|warning|note):" <<<"$out")
 [[ $first == "$init:11:"* ]] || fail "the first message is not at the init's YAML line: $out"
 grep -q "plant\.cpp" <<<"$out" && fail "a message points at the generated file: $out"
 
