@@ -38,7 +38,14 @@ namespace {
 using link::UniqueFd;
 using State = ParseResult::State;
 
+// Slots: a connection takes one of max_connections only once its request has passed
+// the access check (the token, or the loopback Host); before that it waits among
+// max_waiting, where a new one pushes out the oldest, so that clients which never show a
+// token cannot keep out one that does. A client (an address) holds at most
+// max_streams_per_client of the admitted slots as event streams.
 constexpr std::size_t max_connections = 64;
+constexpr std::size_t max_waiting = 32;
+constexpr std::size_t max_streams_per_client = 8;
 constexpr std::size_t max_request_bytes = max_header_bytes + max_body_bytes + 4;
 // A stream whose unsent bytes pass this is too slow to follow and is closed; a browser's
 // EventSource reconnects and starts again from the history.
@@ -127,6 +134,17 @@ std::string url_host(const std::string& address) {
   return address;
 }
 
+// The client's address without its port: what the stream limit counts by.
+std::string peer_address(const sockaddr_storage& addr) {
+  char text[INET6_ADDRSTRLEN] = {};
+  if (addr.ss_family == AF_INET6) {
+    ::inet_ntop(AF_INET6, &reinterpret_cast<const sockaddr_in6*>(&addr)->sin6_addr, text, sizeof text);
+  } else if (addr.ss_family == AF_INET) {
+    ::inet_ntop(AF_INET, &reinterpret_cast<const sockaddr_in*>(&addr)->sin_addr, text, sizeof text);
+  }
+  return text;
+}
+
 std::string sse_message(std::string_view event, std::string_view data) {
   std::string out;
   out.reserve(event.size() + data.size() + 16);
@@ -151,6 +169,9 @@ struct Connection {
   std::string out;
   std::size_t sent = 0;       // bytes of `out` already written
   std::int64_t since_ns = 0;  // when the current mode began
+  std::int64_t accepted_ns = 0;
+  std::string peer;      // the client's address
+  bool admitted = false;  // its request passed the access check: it holds a slot
   bool dead = false;
 
   [[nodiscard]] std::size_t backlog() const { return out.size() - sent; }
@@ -214,6 +235,9 @@ struct MonitorServer::Impl {
   void loop();
   void poll_once();
   void accept_all(std::int64_t now);
+  void make_room_to_wait();
+  bool admit(Connection& c, std::int64_t now);
+  [[nodiscard]] std::size_t streams_of(const std::string& peer) const;
   void read_from(Connection& c, std::int64_t now);
   void write_to(Connection& c, std::int64_t now);
   void handle(Connection& c, const HttpRequest& request, std::int64_t now);
@@ -286,19 +310,55 @@ void MonitorServer::Impl::poll_once() {
 
 void MonitorServer::Impl::accept_all(std::int64_t now) {
   for (;;) {
-    UniqueFd fd(::accept4(listener.get(), nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC));
+    sockaddr_storage addr{};
+    socklen_t length = sizeof addr;
+    UniqueFd fd(::accept4(listener.get(), reinterpret_cast<sockaddr*>(&addr), &length,
+                          SOCK_NONBLOCK | SOCK_CLOEXEC));
     if (!fd.valid()) return;  // EAGAIN: none left (or a transient error: try next round)
-    if (connections.size() >= max_connections) {
-      const auto text = serialize(error_response(503, "the monitor has too many connections"));
-      [[maybe_unused]] auto n =
-          ::send(fd.get(), text.data(), text.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
-      continue;
-    }
+    make_room_to_wait();
     auto c = std::make_unique<Connection>();
     c->fd = std::move(fd);
     c->since_ns = now;
+    c->accepted_ns = now;
+    c->peer = peer_address(addr);
     connections.push_back(std::move(c));
   }
+}
+
+// The oldest connection still without a slot goes when max_waiting already wait.
+void MonitorServer::Impl::make_room_to_wait() {
+  Connection* oldest = nullptr;
+  std::size_t waiting = 0;
+  for (auto& c : connections) {
+    if (c->dead || c->admitted) continue;
+    ++waiting;
+    if (!oldest || c->accepted_ns < oldest->accepted_ns) oldest = c.get();
+  }
+  if (waiting < max_waiting || !oldest) return;
+  const auto text = serialize(error_response(503, "the monitor has too many connections waiting"));
+  [[maybe_unused]] auto n =
+      ::send(oldest->fd.get(), text.data(), text.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
+  oldest->dead = true;
+}
+
+// A slot for a connection whose request passed the access check; false (and a 503 on its
+// way) when all are taken.
+bool MonitorServer::Impl::admit(Connection& c, std::int64_t now) {
+  if (c.admitted) return true;
+  const auto taken = static_cast<std::size_t>(std::count_if(
+      connections.begin(), connections.end(), [](const auto& o) { return o->admitted && !o->dead; }));
+  if (taken >= max_connections) {
+    reply(c, error_response(503, "the monitor has too many connections"), now);
+    return false;
+  }
+  c.admitted = true;
+  return true;
+}
+
+std::size_t MonitorServer::Impl::streams_of(const std::string& peer) const {
+  return static_cast<std::size_t>(std::count_if(connections.begin(), connections.end(), [&](const auto& o) {
+    return !o->dead && o->mode == Connection::Mode::streaming && o->peer == peer;
+  }));
 }
 
 void MonitorServer::Impl::read_from(Connection& c, std::int64_t now) {
@@ -387,6 +447,7 @@ std::optional<HttpResponse> MonitorServer::Impl::refuse_access(const HttpRequest
 
 void MonitorServer::Impl::handle(Connection& c, const HttpRequest& request, std::int64_t now) {
   if (auto refusal = refuse_access(request)) return reply(c, *refusal, now);
+  if (!admit(c, now)) return;
   auto response = route(c, request, now);
   if (c.mode == Connection::Mode::streaming) return;
   // A page opened with ?token= hands the token on to its scripts, styles and stream.
@@ -413,6 +474,9 @@ HttpResponse MonitorServer::Impl::route(Connection& c, const HttpRequest& reques
       r.body = layout_text;
     } else if (path == "/api/status") {
       r.body = status_text();
+    } else if (streams_of(c.peer) >= max_streams_per_client) {
+      return error_response(429, "this client already has " + std::to_string(max_streams_per_client) +
+                                     " event streams open, the most one client may; close one");
     } else {
       start_stream(c, now);
     }
