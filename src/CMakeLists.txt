@@ -140,7 +140,8 @@ cadmus_layer(session SOURCES ${session_sources}
   PUBLIC_HEADERS session.hpp
   PRIVATE_DIRS session
   DEPENDS monitor run fmi LIBS fmt::fmt)
-target_compile_definitions(cadmus_session PRIVATE CADMUS_WEB_ROOT="${PROJECT_BINARY_DIR}/web/dist")
+target_compile_definitions(cadmus_session PRIVATE CADMUS_WEB_ROOT="${PROJECT_BINARY_DIR}/web/dist"
+  CADMUS_FIRMWARE_BIN_DIR="${PROJECT_BINARY_DIR}/firmware")
 
 # campaign: many runs of one scenario (docs/campaigns.md): the campaign file,
 # the runs' seeds and results, the local worker pool and the Slurm backend.

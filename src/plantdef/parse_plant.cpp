@@ -138,6 +138,8 @@ void Parser::parse_solver(const YAML::Node& n, Solver& s) {
       s.step_s = *v;
       if (!(*v > 0.0) || !std::isfinite(*v)) {
         error(h, "solver step must be a positive, finite time in seconds, got " + h.Scalar());
+      } else if (*v > max_step_s) {
+        error(h, "solver step " + h.Scalar() + " s is above the limit of 1e7 s (about 116 days)");
       }
     }
   } else {

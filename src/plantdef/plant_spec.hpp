@@ -22,6 +22,9 @@ inline constexpr std::size_t max_plant_values = 262144;   // values of all decla
 // The cache names a built plant's folder "<name>-<16 hex digits>"; a name this
 // long keeps it well inside a file name's 255 bytes.
 inline constexpr std::size_t max_plant_name_length = 128;
+// The longest sampling period, as a scenario's times (1e7 s, about 116 days): a step of
+// 1e308 s made every duration round to zero steps, a run that never ended.
+inline constexpr double max_step_s = 1e7;
 
 // C++ written by the user: an expression or a block of statements.
 struct Code {

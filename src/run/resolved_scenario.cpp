@@ -1,6 +1,8 @@
 // Binding a scenario's names to the plant, building its sources.
 #include "resolved_scenario.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -349,6 +351,10 @@ std::optional<ResolvedScenario> Resolver::run() {
   scenario::check_wall_period(spec_.clock, plant_.sample_time_s(), d_);
   if (spec_.duration_s > 0.0) {
     r.duration_steps = std::llround(spec_.duration_s / plant_.sample_time_s());
+    if (r.duration_steps < 1) {  // 0 steps would be read as "no duration": a run without end
+      d_.error(spec_.duration_at, fmt::format("duration {:g} s is less than half a step of the plant ({:g} s)",
+                                              spec_.duration_s, plant_.sample_time_s()));
+    }
   }
   if (!d_.empty()) return std::nullopt;
   return r;

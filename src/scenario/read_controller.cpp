@@ -13,6 +13,7 @@ void read_controller(SectionReader& r, const YAML::Node& n, ScenarioSpec& s) {
   if (!cmd || !cmd.IsSequence() || cmd.size() == 0) {
     return r.error(cmd ? cmd : n, "controller needs 'command', a list: [program, arg, ...]");
   }
+  c.program_at = SectionReader::at(cmd[0]);
   for (const auto& a : cmd) c.command.push_back(r.scalar(a, "a controller argument").value_or(""));
   if (const auto t = n["exit_timeout"]) {
     if (const auto v = r.number(t, "exit timeout")) {

@@ -1,4 +1,9 @@
 // `link:` how the controller is connected: the transport and its line or socket settings.
+#include <arpa/inet.h>
+
+#include <algorithm>
+
+#include "cadmus/link/serial_link.hpp"
 #include "section_readers.hpp"
 
 namespace cadmus::scenario {
@@ -38,9 +43,24 @@ void modbus_settings(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
   }
 }
 
+// What the serial line can be opened at: the rates SerialLink knows.
+void check_baud(SectionReader& r, const YAML::Node& b, int baud) {
+  const auto rates = link::SerialLink::supported_baud_rates();
+  if (std::find(rates.begin(), rates.end(), baud) != rates.end()) return;
+  std::string list;
+  for (int rate : rates) list += (list.empty() ? "" : ", ") + std::to_string(rate);
+  r.error(b, "baud rate " + std::to_string(baud) + " is not supported; supported: " + list);
+}
+
 void line_settings(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
-  if (const auto d = n["device"]) l.device = r.scalar(d, "serial device").value_or("");
-  if (const auto b = n["baud"]) l.baud = static_cast<int>(r.integer(b, "baud").value_or(115200));
+  if (const auto d = n["device"]) {
+    l.device_at = SectionReader::at(d);
+    l.device = r.scalar(d, "serial device").value_or("");
+  }
+  if (const auto b = n["baud"]) {
+    l.baud = static_cast<int>(r.integer(b, "baud").value_or(115200));
+    if (l.transport == Transport::serial || l.transport == Transport::modbus_rtu) check_baud(r, b, l.baud);
+  }
   if (const auto p = n["parity"]) {
     r.choose<char>(p, "parity", {{"none", 'N'}, {"even", 'E'}, {"odd", 'O'}, {"N", 'N'}, {"E", 'E'}, {"O", 'O'}},
                    l.parity);
@@ -50,7 +70,16 @@ void line_settings(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
 }
 
 void socket_settings(SectionReader& r, const YAML::Node& n, LinkSpec& l) {
-  if (const auto b = n["bind"]) l.bind_address = r.scalar(b, "bind address").value_or("127.0.0.1");
+  if (const auto b = n["bind"]) {
+    l.bind_at = SectionReader::at(b);
+    l.bind_address = r.scalar(b, "bind address").value_or("127.0.0.1");
+    in_addr ignored{};
+    const bool socket = l.transport == Transport::udp || l.transport == Transport::modbus_tcp;
+    if (socket && ::inet_pton(AF_INET, l.bind_address.c_str(), &ignored) != 1) {
+      r.error(b, "bind address '" + l.bind_address +
+                     "' is not a numeric IPv4 address (host names are not looked up): e.g. 127.0.0.1 or 0.0.0.0");
+    }
+  }
   if (const auto p = n["port"]) {
     l.port = static_cast<int>(r.integer(p, "port").value_or(5600));
     if (l.port < 0 || l.port > 65535) r.error(p, "port must be 0 (any free port) to 65535");

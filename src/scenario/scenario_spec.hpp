@@ -59,6 +59,7 @@ struct LinkSpec {
   Transport transport = Transport::none;
   Location where;
   std::string device;  // serial: a path, or "pty" for a pty pair Cadmus creates
+  Location device_at, bind_at;  // where `device` and `bind` were written
   int baud = 115200;
   char parity = 'N';
   int data_bits = 8;
@@ -145,6 +146,7 @@ struct RecordSpec {
 
 struct ControllerSpec {
   std::vector<std::string> command;  // {device} and {port} are replaced
+  Location program_at;               // where command[0] was written
   Location where;
   double exit_timeout_s = 5.0;
   // Where it runs: empty for the scenario's folder (a command written in the
@@ -155,6 +157,7 @@ struct ControllerSpec {
 struct MonitorSpec {
   bool enabled = false;
   std::string bind_address = "127.0.0.1";
+  Location bind_at;
   int port = 0;  // 0: any free port, printed at the start
   std::string token;
   double rate_hz = 30.0;

@@ -14,6 +14,7 @@
 #include "scenario/parse_scenario.hpp"
 #include "scenario/solver_override.hpp"
 #include "session_impl.hpp"
+#include "start_checks.hpp"
 
 namespace cadmus {
 namespace {
@@ -182,6 +183,7 @@ std::unique_ptr<Session::Impl> bind(scenario::ScenarioSpec spec, SessionOptions 
   const auto late = split_assignments(*s);
   plantdef::Diagnostics d(s->spec.file);
   s->resolved = run::resolve_scenario(s->spec, *s->plant, d);
+  check_startable(s->spec, d);
   if (!s->resolved || !d.empty()) refuse(d);
   for (const auto& a : late) s->plant->handle(a.variable, a.element).set(a.value);
   s->plant->refresh_outputs();  // the first record agrees with what was set

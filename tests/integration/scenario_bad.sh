@@ -17,5 +17,10 @@ out=$(cd "$folder" && "$cadmus" run no_such_scenario.yaml --check 2>&1) && {
   echo "FAIL: a missing scenario was accepted"; failures=$((failures + 1)); }
 grep -qF "no_such_scenario.yaml: no such file" <<<"$out" || {
   echo "FAIL: missing scenario"; echo "  got: $out"; failures=$((failures + 1)); }
+# A problem of the plant file is named at the plant file's line.
+out=$(cd "$folder/.." && "$cadmus" run plant_name_too_long.yaml --check 2>&1) && {
+  echo "FAIL: a plant name too long for a file name was accepted"; failures=$((failures + 1)); }
+grep -qF "40_plant_name_too_long.yaml:2:7: plant name is 129 characters long" <<<"$out" || {
+  echo "FAIL: plant name too long"; echo "  got: $out"; failures=$((failures + 1)); }
 ((failures == 0)) && echo "bad scenarios: ok"
 exit $((failures > 0))
