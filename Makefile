@@ -4,7 +4,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all setup configure build run test bench clean sanitize-build sanitize sanitize-all tsan fuzz-long
+.PHONY: all setup configure build run test bench clean sanitize-build sanitize sanitize-all tsan fuzz-long soak
 
 all: build
 
@@ -76,6 +76,12 @@ tsan: setup
 FUZZ_RUNS ?= 10000000
 fuzz-long: sanitize-build
 	@fuzz/run_long.sh $(SAN_BUILD) $(FUZZ_RUNS)
+
+# Long lockstep runs over UDP and a pty, paced at 1 kHz, monitor streaming and recording
+# on, SOAK_S seconds each: memory, records and step rate checked (docs/reliability.md).
+SOAK_S ?= 3600
+soak: build
+	@python3 bench/soak.py --duration $(SOAK_S) --build $(BUILD)
 
 bench: build
 	@bench/run_steppers.sh $(BUILD)/bench/cadmus_bench $(BUILD)/bench/steppers.json
