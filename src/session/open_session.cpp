@@ -133,6 +133,8 @@ void apply_overrides(scenario::ScenarioSpec& s, const SessionOptions& o) {
   if (!o.controller.empty()) {
     if (!s.controller) s.controller = scenario::ControllerSpec{};
     s.controller->command = o.controller;
+    s.controller->program_at = {};  // not the scenario's: a problem with it has no line there
+    s.controller->where = {};
     s.controller->working_dir = (o.controller_folder.empty() ? fs::current_path() : o.controller_folder).string();
   }
 }

@@ -64,8 +64,10 @@ void check_controller(const scenario::ControllerSpec& c, plantdef::Diagnostics& 
   const std::string where = program.find('/') != std::string::npos
                                 ? "no executable file at that path (from " + std::filesystem::current_path().string() + ")"
                                 : "not found on PATH nor among this build's controllers";
+  const bool written_here = c.program_at.line || c.where.line;
   d.error(c.program_at.line ? c.program_at : c.where,
-          "cannot start controller '" + program + "': " + where);
+          std::string(written_here ? "" : "the controller given for this run: ") + "cannot start controller '" +
+              program + "': " + where);
 }
 
 }  // namespace

@@ -157,11 +157,10 @@ check("timeout in its log", "cadmus campaign: timeout: no end after 0.5 s" in
       text(os.path.join(work, "late", late_rows[0]["log"])))
 broken = write("broken.yaml", "controller: [./no_such_controller, \"{device}\"]\nresults: broken\n")
 p = campaign(broken)
-b_rows = table(os.path.join(work, "broken"))
-check("failed run", p.returncode == 1 and b_rows[0]["status"] == "error" and b_rows[0]["verdict"] == "-", str(b_rows))
-check("failure in its log", "cannot start controller" in text(os.path.join(work, "broken", b_rows[0]["log"])))
-p = campaign(broken)
-check("failed run retried", "1 to do (0 already complete)" in p.stdout, p.stdout.splitlines()[0] if p.stdout else "")
+# A controller that cannot be found is refused when the campaign is checked, before any run.
+check("missing controller refused", p.returncode == 1 and
+      "cannot start controller './no_such_controller'" in p.stdout + p.stderr and
+      not os.path.exists(os.path.join(work, "broken", "runs.csv")), p.stdout + p.stderr)
 
 # Bad campaigns: refused at their line before any run, no results written.
 for name, body, expect in [

@@ -123,11 +123,12 @@ if s_card:
     check("reference ranks above", score["mean_signal"] > s_signal,
           f"reference {score['mean_signal']:.3f} V > student {s_signal:.3f} V")
 
-# A controller that cannot start is a failed grade, with the reason on its line.
+# A controller that cannot be found is refused before any run, named.
 p = subprocess.run([cadmus, "grade", scenario, "--out-dir", os.path.join(work, "grade_missing"),
                     "--", "./no_such_controller", "{device}"], capture_output=True, text=True)
-check("grade: missing controller", p.returncode == 1 and "run 1/1: error" in p.stdout
-      and "cannot start controller './no_such_controller'" in p.stdout, p.stdout.splitlines()[0] if p.stdout else p.stderr)
+check("grade: missing controller", p.returncode == 1 and "run 1/1" not in p.stdout
+      and "the controller given for this run: cannot start controller './no_such_controller'" in p.stderr,
+      p.stdout.splitlines()[0] if p.stdout else p.stderr)
 
 # A mistyped --vary is refused before any run, named.
 p = subprocess.run([cadmus, "grade", scenario, "--vary", "wind_sed=1,2", "--out-dir", os.path.join(work, "grade_typo")],

@@ -77,9 +77,14 @@ def test_a_controller_that_dies_ends_the_run_with_a_status(cadmus_session, tmp_p
 
 
 def test_links_that_cannot_open_are_exceptions(cadmus_session):
+    # A device that is not there is refused when the session opens; one that is there
+    # but is no serial line, when the link opens.
+    with pytest.raises(cadmus.ValidationError, match="serial device '/dev/no-such-adapter' does not exist"):
+        cadmus_session(yaml=without_controller(SPINDLE / "scenario_lockstep_pty.yaml").replace(
+            "device: pty", "device: /dev/no-such-adapter"), folder=SPINDLE, record="")
     bad_device = cadmus_session(yaml=without_controller(SPINDLE / "scenario_lockstep_pty.yaml").replace(
-        "device: pty", "device: /dev/no-such-adapter"), folder=SPINDLE, record="")
-    with pytest.raises(cadmus.LinkOpenError, match="/dev/no-such-adapter"):
+        "device: pty", "device: /dev/null"), folder=SPINDLE, record="")
+    with pytest.raises(cadmus.LinkOpenError, match="/dev/null"):
         bad_device.start()
     taken = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     taken.bind(("127.0.0.1", 0))
