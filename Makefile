@@ -60,7 +60,8 @@ sanitize: sanitize-build
 sanitize-all: sanitize-build
 	@ctest --test-dir $(SAN_BUILD) -L 'unit|integration|fuzz' --output-on-failure -j $(JOBS)
 
-# ThreadSanitizer over the threaded parts: recording, monitor, links, executive.
+# ThreadSanitizer over the threaded parts: recording, monitor, links, executive. The
+# allocation-counting tests are left out: TSan's runtime owns operator new.
 TSAN_BUILD ?= build-tsan
 TSAN_TESTS ?= Record|Monitor|Udp|Serial|Protoc16|Modbus|Executive|Session|LiveStatus|CommandQueue
 export TSAN_OPTIONS ?= halt_on_error=1:second_deadlock_stack=1
@@ -70,7 +71,7 @@ tsan: setup
 	  -DCMAKE_TARGET_MESSAGES=OFF -DCMAKE_C_FLAGS="-fsanitize=thread" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
 	  -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=thread > /dev/null
 	@cmake --build $(TSAN_BUILD) -j $(JOBS) -- --no-print-directory
-	@ctest --test-dir $(TSAN_BUILD) -R '$(TSAN_TESTS)' --output-on-failure -j $(JOBS)
+	@ctest --test-dir $(TSAN_BUILD) -R '$(TSAN_TESTS)' -E NoAllocation --output-on-failure -j $(JOBS)
 
 # Each fuzz target for FUZZ_RUNS executions (default 10 million), its findings kept.
 FUZZ_RUNS ?= 10000000

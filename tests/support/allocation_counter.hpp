@@ -19,6 +19,16 @@ inline std::atomic<long> allocations{0};       // every thread's
 inline thread_local long thread_allocations = 0;  // the calling thread's only
 }  // namespace cadmus::test
 
+// ThreadSanitizer's runtime, linked statically, defines these operators itself: a second
+// definition does not link. Under it nothing is counted, and the counting tests' own
+// check ("the counting operator new is not in use") fails them; `make tsan` leaves them out.
+#if defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define CADMUS_TEST_NO_COUNTING_NEW 1
+#endif
+#endif
+
+#ifndef CADMUS_TEST_NO_COUNTING_NEW
 void* operator new(std::size_t size) {
   ++cadmus::test::allocations;
   ++cadmus::test::thread_allocations;
@@ -27,3 +37,4 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
