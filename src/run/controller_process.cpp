@@ -27,16 +27,6 @@ std::string substitute(std::string arg, const std::string& key, const std::strin
   return arg;
 }
 
-// argv[0] as given when it has a slash; else the first match on PATH; else the
-// reference controller's build folder, so a scenario can name the program
-// that this build made without anyone editing PATH.
-std::string locate(const std::string& program) {
-  if (auto found = common::find_program(program)) return found->string();
-  const std::string built = std::string(CADMUS_FIRMWARE_BIN_DIR) + "/" + program;
-  if (program.find('/') == std::string::npos && access(built.c_str(), X_OK) == 0) return built;
-  return program;  // posix_spawn then names it in its error
-}
-
 // Polls waitpid for up to `seconds`; true when the child has exited.
 bool wait_for(pid_t pid, double seconds, int& status) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
@@ -55,6 +45,17 @@ std::string describe(int status) {
 
 }  // namespace
 
+std::string find_controller(const std::string& program, const std::string& folder) {
+  namespace fs = std::filesystem;
+  if (program.find('/') != std::string::npos) {
+    const fs::path path = program[0] == '/' ? fs::path(program) : fs::absolute(folder.empty() ? "." : folder) / program;
+    return access(path.c_str(), X_OK) == 0 ? path.lexically_normal().string() : std::string();
+  }
+  if (auto found = common::find_program(program)) return found->string();
+  const std::string built = std::string(CADMUS_FIRMWARE_BIN_DIR) + "/" + program;
+  return access(built.c_str(), X_OK) == 0 ? built : std::string();
+}
+
 ControllerProcess::ControllerProcess(std::vector<std::string> command, const std::string& device,
                                      int port, const std::string& folder, const std::string& output) {
   if (command.empty()) throw Error(ErrorCode::controller_exit, "controller command is empty");
@@ -62,13 +63,8 @@ ControllerProcess::ControllerProcess(std::vector<std::string> command, const std
     arg = substitute(substitute(arg, "{device}", device), "{port}", std::to_string(port));
   }
   program_ = command[0];
-  command[0] = locate(command[0]);
-  // A relative path with a slash (./my_controller, bin/ctl) is relative to the folder the
-  // program runs in, as its arguments are: the scenario's, or the current one for a
-  // controller given on the command line. Made absolute before the chdir.
-  if (command[0].find('/') != std::string::npos && command[0][0] != '/') {
-    command[0] = (std::filesystem::absolute(folder.empty() ? "." : folder) / command[0]).lexically_normal().string();
-  }
+  // Absolute before the chdir; when not found, posix_spawn names it in its error.
+  if (auto found = find_controller(command[0], folder); !found.empty()) command[0] = found;
   std::vector<char*> argv;
   for (auto& arg : command) argv.push_back(arg.data());
   argv.push_back(nullptr);

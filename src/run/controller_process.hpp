@@ -9,6 +9,12 @@
 
 namespace cadmus::run {
 
+// The program a controller command starts, as it will be found from `folder`, the
+// folder it runs in: a path with a slash (./my_controller, bin/ctl) relative to that
+// folder, as its arguments are; a bare name on PATH, then in this build's firmware
+// folder. Empty when there is no such executable.
+std::string find_controller(const std::string& program, const std::string& folder);
+
 class ControllerProcess {
  public:
   // Starts `command` (argv[0] searched on PATH) with {device} and {port}

@@ -62,6 +62,7 @@ struct LinkSpec {
   Transport transport = Transport::none;
   Location where;
   std::string device;  // serial: a path, or "pty" for a pty pair Cadmus creates
+  Location device_at, bind_at;  // where `device` and `bind` were written
   int baud = 115200;
   char parity = 'N';
   int data_bits = 8;
@@ -148,16 +149,23 @@ struct RecordSpec {
 
 struct ControllerSpec {
   std::vector<std::string> command;  // {device} and {port} are replaced
+  Location program_at;               // where command[0] was written
   Location where;
   double exit_timeout_s = 5.0;
   // Where it runs: empty for the scenario's folder (a command written in the
   // scenario); a command given on the command line runs where it was typed.
   std::string working_dir;
+  // The folder it runs in: working_dir, else the scenario's (`folder`), else ".".
+  [[nodiscard]] std::string run_folder(const std::string& scenario_folder) const {
+    if (!working_dir.empty()) return working_dir;
+    return scenario_folder.empty() ? std::string(".") : scenario_folder;
+  }
 };
 
 struct MonitorSpec {
   bool enabled = false;
   std::string bind_address = "127.0.0.1";
+  Location bind_at;
   int port = 0;  // 0: any free port, printed at the start
   std::string token;
   double rate_hz = 30.0;

@@ -78,9 +78,7 @@ void Session::Impl::open_monitor() {
 
 void Session::Impl::start_controller() {
   if (!spec.controller) return;
-  const std::string folder = !spec.controller->working_dir.empty() ? spec.controller->working_dir
-                             : spec.folder.empty()                 ? std::string(".")
-                                                                   : spec.folder;
+  const std::string folder = spec.controller->run_folder(spec.folder);
   controller = std::make_unique<run::ControllerProcess>(spec.controller->command, link.device, link.port, folder,
                                                          options.controller_output);
   report.controller = controller->program();
