@@ -315,29 +315,57 @@ void LogReader::note_gap(std::uint64_t from, std::uint64_t to, bool to_end) {
   if (to_end) tail_problem_ = last_problem_;
 }
 
+namespace {
+
+// Saturating at the ends of int64: a damaged or crafted header and end marker may
+// hold any count, and a gap's step numbers are arithmetic on them.
+std::int64_t add_sat(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t r = 0;
+  if (!__builtin_add_overflow(a, b, &r)) return r;
+  return b > 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
+}
+
+std::int64_t sub_sat(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t r = 0;
+  if (!__builtin_sub_overflow(a, b, &r)) return r;
+  return b < 0 ? std::numeric_limits<std::int64_t>::max() : std::numeric_limits<std::int64_t>::min();
+}
+
+std::int64_t mul_sat(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t r = 0;
+  if (!__builtin_mul_overflow(a, b, &r)) return r;
+  return (a < 0) != (b < 0) ? std::numeric_limits<std::int64_t>::min() : std::numeric_limits<std::int64_t>::max();
+}
+
+std::int64_t as_int64_sat(std::uint64_t v) noexcept {
+  constexpr auto most = static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+  return static_cast<std::int64_t>(std::min(v, most));
+}
+
+}  // namespace
+
 // The steps each gap lost, once the records after it are known: a record's
 // step is its time over the period; the recorder kept every record_every-th.
 void LogReader::settle_gaps() {
-  const std::int64_t every = static_cast<std::int64_t>(std::max<std::uint64_t>(1, header_.record_every));
+  const std::int64_t every = std::max<std::int64_t>(1, as_int64_sat(header_.record_every));
   const auto step_of = [&](std::size_t i) -> std::int64_t {
     const double steps = record(i)[0] / header_.layout.step_s;
     return std::isfinite(steps) ? std::llround(std::clamp(steps, -9.0e18, 9.0e18)) : 0;
   };
   std::int64_t lost_before = 0;  // records lost in the gaps before, to share out the end's count
   for (auto& g : gaps_) {
-    g.first_step_lost = g.records_before == 0 ? 0 : step_of(g.records_before - 1) + every;
-    const std::int64_t unread = end_ ? static_cast<std::int64_t>(end_->records_written) -
-                                           static_cast<std::int64_t>(record_count()) - lost_before
-                                     : 0;
+    g.first_step_lost = g.records_before == 0 ? 0 : add_sat(step_of(g.records_before - 1), every);
+    const std::int64_t unread =
+        end_ ? sub_sat(sub_sat(as_int64_sat(end_->records_written), as_int64_sat(record_count())), lost_before) : 0;
     if (g.records_before < record_count()) {
-      g.last_step_lost = step_of(g.records_before) - every;
+      g.last_step_lost = sub_sat(step_of(g.records_before), every);
     } else if (unread > 0) {  // no record after it, but the end marker says how many were written
-      g.last_step_lost = g.first_step_lost + unread * every - every;
+      g.last_step_lost = sub_sat(add_sat(g.first_step_lost, mul_sat(unread, every)), every);
     } else {
-      g.last_step_lost = g.to_end ? std::numeric_limits<std::int64_t>::max() : g.first_step_lost - 1;
+      g.last_step_lost = g.to_end ? std::numeric_limits<std::int64_t>::max() : sub_sat(g.first_step_lost, 1);
     }
     if (g.last_step_lost != std::numeric_limits<std::int64_t>::max() && g.last_step_lost >= g.first_step_lost)
-      lost_before += (g.last_step_lost - g.first_step_lost) / every + 1;
+      lost_before = add_sat(lost_before, add_sat(sub_sat(g.last_step_lost, g.first_step_lost) / every, 1));
   }
 }
 
