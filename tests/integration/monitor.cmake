@@ -15,6 +15,13 @@ set_tests_properties(monitor_without_recording PROPERTIES LABELS integration
   ENVIRONMENT "CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache")
 
 find_program(CADMUS_NODE node)
+
+# The plots' value-axis ticks (web/src/ticks.js), pure functions under node's own test runner.
+if(CADMUS_NODE)
+  add_test(NAME web_ticks
+    COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/ticks.test.mjs)
+  set_tests_properties(web_ticks PROPERTIES LABELS unit)
+endif()
 find_program(CADMUS_CHROMIUM NAMES chromium chromium-browser PATHS /usr/bin)
 if(NOT CADMUS_NODE OR NOT CADMUS_CHROMIUM OR NOT TARGET cadmus_web)
   message(STATUS "browser tests skipped: need node (${CADMUS_NODE}), chromium (${CADMUS_CHROMIUM}) "

@@ -4,6 +4,7 @@
 // run and the stream go on.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { niceTicks, tickLabels } from './ticks.js';
 
 function withAlpha(hex, alpha) {
   const n = parseInt(hex.slice(1), 16);
@@ -71,7 +72,17 @@ export class PlotPanel {
       scales: { x: { time: false } },
       series,
       bands,
-      axes: [{ label: 't [s]' }, { label: units, size: 60 }],
+      axes: [
+        { label: 't [s]' },
+        // Readable at any size: 1-2-5 ticks, at least three, labels with SI prefixes.
+        // About one tick per 40 px of plot height, so that a short plot's labels do not crowd.
+        {
+          label: units,
+          size: 70,
+          splits: (u, axis, min, max) => niceTicks(min, max, Math.max(3, Math.floor(u.bbox.height / uPlot.pxRatio / 40))),
+          values: (u, ticks) => tickLabels(ticks),
+        },
+      ],
       legend: { live: true },
       cursor: {
         // A drag selects; the selection becomes the range here (not by uPlot itself), so
