@@ -9,29 +9,14 @@
 //   equations would change with the plant's step, which a host does not use.
 #include "continuous_form.hpp"
 
-#include <cctype>
+#include "plantdef/names.hpp"
+
 #include <set>
 
 #include <fmt/core.h>
 
 namespace cadmus::fmi {
-namespace {
-
-void add_identifiers(const std::string& text, std::set<std::string>& names) {
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (std::isalpha(c) || c == '_') {
-      std::size_t j = i;
-      while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
-      names.insert(text.substr(i, j - i));
-      i = j;
-    } else {
-      ++i;
-    }
-  }
-}
-
-}  // namespace
+using plantdef::add_identifiers;
 
 std::string continuous_form_obstacle(const plantdef::PlantSpec& spec) {
   std::set<std::string> names;  // what the derivatives and outputs read

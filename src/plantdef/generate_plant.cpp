@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "names.hpp"
 #include "value_types.hpp"
 
 namespace cadmus::plantdef {
@@ -296,21 +297,8 @@ void Generator::reset_and_step() {
 // derivative expressions): what a step of the solver can read.
 std::set<std::string> derivative_names(const PlantSpec& spec) {
   std::set<std::string> names;
-  auto scan = [&](const std::string& text) {
-    for (std::size_t i = 0; i < text.size();) {
-      const auto c = static_cast<unsigned char>(text[i]);
-      if (std::isalpha(c) || c == '_') {
-        std::size_t j = i;
-        while (j < text.size() && (std::isalnum(static_cast<unsigned char>(text[j])) || text[j] == '_')) ++j;
-        names.insert(text.substr(i, j - i));
-        i = j;
-      } else {
-        ++i;
-      }
-    }
-  };
-  if (spec.algebraic.present) scan(spec.algebraic.text);
-  for (const auto& d : spec.derivatives) scan(d.expression.text);
+  if (spec.algebraic.present) add_identifiers(spec.algebraic.text, names);
+  for (const auto& d : spec.derivatives) add_identifiers(d.expression.text, names);
   return names;
 }
 

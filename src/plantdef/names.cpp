@@ -1,8 +1,8 @@
 #include "names.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <cctype>
+#include <iterator>
 
 namespace cadmus::plantdef {
 namespace {
@@ -69,6 +69,20 @@ std::string name_problem(std::string_view name) {
     return quoted + " is reserved: names may not end in _ or start with __ or _ and a capital";
   }
   return {};
+}
+
+void add_identifiers(std::string_view code, std::set<std::string>& names) {
+  for (std::size_t i = 0; i < code.size();) {
+    const auto c = static_cast<unsigned char>(code[i]);
+    if (std::isalpha(c) || c == '_') {
+      std::size_t j = i;
+      while (j < code.size() && (std::isalnum(static_cast<unsigned char>(code[j])) || code[j] == '_')) ++j;
+      names.emplace(code.substr(i, j - i));
+      i = j;
+    } else {
+      ++i;
+    }
+  }
 }
 
 std::string closest(std::string_view word, const std::vector<std::string>& candidates) {
