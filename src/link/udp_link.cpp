@@ -79,8 +79,13 @@ PollResult UdpLink::poll(std::chrono::nanoseconds timeout) noexcept {
   for (;;) {
     // The wait is the receive: blocking up to the time left, or a look when none is.
     const auto left = until - LinkClock::now();
-    const bool wait = left > LinkClock::duration::zero();
-    if (wait) set_receive_timeout(left);
+    bool wait = left > LinkClock::duration::zero();
+    // Should the socket refuse its timeout, a receive could block past any deadline:
+    // wait with poll instead and only look.
+    if (wait && !set_receive_timeout(left)) {
+      (void)wait_for(fd_.get(), POLLIN, until);
+      wait = false;
+    }
     sockaddr_in peer{};
     socklen_t peer_length = sizeof peer;
     // MSG_TRUNC makes the call return the datagram's real length even when it is longer
@@ -103,11 +108,13 @@ PollResult UdpLink::poll(std::chrono::nanoseconds timeout) noexcept {
 
 // SO_RCVTIMEO in whole milliseconds, rounded up, set only when it changes: the
 // executive waits in equal turns, so a lockstep cycle costs no setsockopt.
-void UdpLink::set_receive_timeout(LinkClock::duration left) noexcept {
+bool UdpLink::set_receive_timeout(LinkClock::duration left) noexcept {
   const auto ms = std::chrono::ceil<std::chrono::milliseconds>(left).count();
-  if (ms == receive_timeout_ms_) return;
+  if (ms == receive_timeout_ms_) return true;
   timeval tv{static_cast<time_t>(ms / 1000), static_cast<suseconds_t>(ms % 1000 * 1000)};
-  if (::setsockopt(fd_.get(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) == 0) receive_timeout_ms_ = ms;
+  if (::setsockopt(fd_.get(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv) != 0) return false;
+  receive_timeout_ms_ = ms;
+  return true;
 }
 
 void UdpLink::stepped(std::uint64_t step_index) noexcept {

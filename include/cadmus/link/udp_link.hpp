@@ -61,7 +61,7 @@ class UdpLink final : public Link {
   Answered* find_entry(const sockaddr_in& peer) noexcept;
   void send(const Answered& entry) noexcept;
   void answer_held() noexcept;
-  void set_receive_timeout(LinkClock::duration left) noexcept;
+  [[nodiscard]] bool set_receive_timeout(LinkClock::duration left) noexcept;  // false: refused
 
   UniqueFd fd_;
   std::uint16_t port_ = 0;
