@@ -16,6 +16,7 @@
 #include "run_summary.hpp"
 #include "scenario_command.hpp"
 #include "version.hpp"
+#include "view_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"Cadmus: hardware-in-the-loop simulation of the machine a controller drives"};
@@ -136,6 +137,9 @@ int main(int argc, char** argv) {
   cadmus::app::ExportFmuOptions export_fmu_options;
   auto* export_fmu_cmd = cadmus::app::add_export_fmu_subcommand(app, export_fmu_options);
 
+  cadmus::app::ViewOptions view_options;
+  auto* view_cmd = cadmus::app::add_view_subcommand(app, view_options);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (spindle_cmd->parsed()) return cadmus::app::run_spindle_demo(spindle);
@@ -155,6 +159,7 @@ int main(int argc, char** argv) {
     if (export_cmd->parsed()) return cadmus::app::export_command(export_options);
     if (export_fmu_cmd->parsed()) return cadmus::app::export_fmu_command(export_fmu_options);
     if (build_cmd->parsed()) return cadmus::app::build_command(plant_file);
+    if (view_cmd->parsed()) return cadmus::app::view_command(view_options);
     if (run_cmd->parsed()) {
       // A file that is missing or not YAML is read as the scenario it was meant to be
       // (its error at its line), unless --offline says it is a plant.
