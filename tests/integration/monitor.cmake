@@ -54,3 +54,13 @@ set_tests_properties(browser_cnc_part PROPERTIES
   TIMEOUT 300
   FIXTURES_REQUIRED cnc_forces
   ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_CNC_DIR=${PROJECT_BINARY_DIR}/tests/cnc;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")
+
+# Replay (`cadmus view`): an antenna pass and the CNC part recorded by real runs, opened,
+# scrubbed, played and zoomed in Chromium; screenshots at both window sizes.
+add_test(NAME browser_replay
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay.test.mjs)
+set_tests_properties(browser_replay PROPERTIES
+  LABELS browser
+  TIMEOUT 600
+  FIXTURES_REQUIRED cnc_forces
+  ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_ANTENNA_SCENARIO=${PROJECT_SOURCE_DIR}/scenarios/antenna/antenna_lockstep_pty.yaml;CADMUS_CNC_DIR=${PROJECT_BINARY_DIR}/tests/cnc;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")

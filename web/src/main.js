@@ -13,6 +13,7 @@ import { VariableTable } from './variables.js';
 import { antenna } from './view3d/antenna.js';
 import { cnc } from './view3d/cnc.js';
 import { View3D } from './view3d/view3d.js';
+import { Replay } from './replay.js';
 
 const $ = (id) => document.getElementById(id);
 
@@ -101,9 +102,12 @@ async function start() {
     $('view3d-panel').hidden = true;
   }
 
+  // A recording (cadmus view): the replay fills the plots, the values and the events.
+  const replay = layout.replay ? new Replay(layout, { store, plots, events, controls }) : null;
+
   let lastStatus = null;
   let connected = false;
-  openStream({
+  if (!replay) openStream({
     history(h) {
       store.clear();
       h.frames.forEach((f) => store.add(f));
