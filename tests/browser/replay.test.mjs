@@ -232,6 +232,30 @@ test('replay of an antenna pass: whole run, scrub, zoom, play, events on the tim
   const state = await replayState(short.page);
   assert.ok(state.span[1] < log.rows[log.rows.length - 1][0] * 0.7);
   await screenshots(short.page, 'antenna-cut-short');
+
+  // A records chunk in the middle damaged: skipped, named, and a gap in the plots.
+  const bytes = readFileSync(file);
+  const chunks = [];
+  for (let at = bytes.indexOf('CHNK'); at >= 0; at = bytes.indexOf('CHNK', at + 1)) {
+    if (bytes[at + 8] === 1 && bytes[at + 9] === 0) chunks.push(at); // type 1: records
+  }
+  assert.ok(chunks.length >= 4, `${chunks.length} chunks of records`);
+  const bad = chunks[Math.floor(chunks.length / 2)];
+  bytes[bad + 40] ^= 0x10; // inside its payload: the checksum no longer holds
+  const damaged = path.join(scratch, 'damaged.cadlog');
+  writeFileSync(damaged, bytes);
+  const hurt = await openReplay(t, damaged, scratch);
+  assert.match(await hurt.page.textContent('#replay-message'),
+    /ends at step \d+, t = [\d.]+ s: the file has a damaged chunk after step \d+, t = [\d.]+ s \(offset \d+: \d+ bytes skipped .*steps \d+ to \d+ lost\)/);
+  assert.match(await hurt.page.textContent('#run-state'), /replay: damaged/);
+  const gap = await hurt.page.evaluate(() => {
+    const r = window.cadmusReplay;
+    const c = r.columnIndex.get('signal');
+    return r.store.last[c].some((v, i) => v === null && i > 0 && i < r.store.length - 1);
+  });
+  assert.ok(gap, 'the plots break where the records are missing');
+  await screenshots(hurt.page, 'antenna-damaged');
+  assert.deepEqual([...short.problems, ...hurt.problems], [], 'no script errors on the page');
 });
 
 test('replay of the CNC part: the machine follows the cursor', { timeout: 280_000 }, async (t) => {

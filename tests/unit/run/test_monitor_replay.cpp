@@ -360,3 +360,24 @@ TEST(MonitorReplay, ALogThatCannotBeReadIsAnErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find(junk.string()), std::string::npos) << e.what();
   }
 }
+
+TEST(MonitorReplay, TheRecordedScenarioIsFoundAsNamedOrBesideTheLog) {
+  const auto file = record_a_run();
+  const auto beside = scratch / "spindle_replay.yaml";
+  EXPECT_EQ(cadmus::monitor::find_recorded_scenario(beside.string(), file), beside);
+  // A run started in another folder names its scenario relative to that folder.
+  EXPECT_EQ(cadmus::monitor::find_recorded_scenario("some/other/folder/spindle_replay.yaml", file), beside);
+  EXPECT_TRUE(cadmus::monitor::find_recorded_scenario("no_such_scenario.yaml", file).empty());
+  EXPECT_TRUE(cadmus::monitor::find_recorded_scenario("", file).empty());
+  const auto layout = cadmus::monitor::scenario_monitor_layout(beside);
+  EXPECT_EQ(layout.view, "cnc");
+  EXPECT_EQ(layout.plots, (std::vector<std::vector<std::string>>{{"omega"}, {"speed_rpm"}}));
+  const auto broken = scratch / "broken.yaml";
+  std::ofstream(broken) << "plant: x.yaml\nmonitor: {view: sideways}\n";
+  try {
+    (void)cadmus::monitor::scenario_monitor_layout(broken);
+    FAIL() << "read a monitor view that is not one of antenna, cnc, none";
+  } catch (const cadmus::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.yaml:2"), std::string::npos) << e.what();
+  }
+}
