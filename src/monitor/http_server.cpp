@@ -10,13 +10,17 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <thread>
+#include <vector>
 
 #include "access_token.hpp"
 #include "cadmus/error.hpp"
+#include "cadmus/link/unique_fd.hpp"
 #include "static_files.hpp"
 
 namespace cadmus::monitor {

@@ -6,17 +6,14 @@
 // passed the access check.
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
-#include <vector>
+#include <string_view>
 
-#include "cadmus/link/unique_fd.hpp"
 #include "http_message.hpp"
 
 namespace cadmus::monitor {
@@ -66,9 +63,8 @@ class HttpServer {
   void broadcast(const std::string& message, std::int64_t now);
   [[nodiscard]] std::size_t streams() const;
 
-  struct Impl;
-
  private:
+  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
