@@ -62,11 +62,14 @@ export class Replay {
     hide($('command-reply'));
     for (const id of ['btn-set', 'btn-scale', 'hist-compute']) hide($(id)?.closest('section'));
     hide($('btn-freeze'));
-    hide($('window-s').closest('label'));
-    $('btn-live').textContent = 'Whole run';
-    $('btn-live').title = 'Show the whole run (also: double-click a plot)';
-    document.querySelector('#left .hint').textContent =
-      'Drag: zoom. Shift+drag: pan. Wheel: zoom. Click: move the cursor. Double-click: whole run.';
+    hide($('window-s')?.closest('label'));
+    const whole = $('btn-live');
+    if (whole) {
+      whole.textContent = 'Whole run';
+      whole.title = 'Show the whole run (also: double-click a plot)';
+    }
+    const hint = document.querySelector('#left .hint');
+    if (hint) hint.textContent = 'Drag: zoom. Shift+drag: pan. Wheel: zoom. Click: move the cursor. Double-click: whole run.';
   }
 
   buildBar() {
