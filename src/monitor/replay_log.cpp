@@ -216,7 +216,10 @@ std::string ReplayLog::data_json(const ReplayQuery& q) const {
 
 std::string ReplayLog::record_json(double time_s) const {
   if (records() == 0) return json_text(json{{"t", nullptr}, {"step", nullptr}, {"index", nullptr}, {"v", json::array()}});
-  const std::size_t after = lower_index(std::nextafter(time_s, time_s + 1.0));
+  // A record within a millionth of the record step after `time_s` counts as at it: the
+  // slider's 90 s shows the record of 90 s however its time was rounded (89.99999999999999).
+  const double at = time_s + 1e-6 * record_step_s();
+  const std::size_t after = lower_index(std::nextafter(at, at + 1.0));
   const std::size_t i = after == 0 ? 0 : after - 1;
   const auto r = log_.record(i);
   json v = json::array();

@@ -51,7 +51,8 @@ class ReplayLog {
   // them; a null frame where a damaged chunk's records are missing. The record before and
   // the one after the range come too, so that a line reaches the plot's edges.
   [[nodiscard]] std::string data_json(const ReplayQuery& query) const;
-  // GET api/record: the last record at or before `time_s` (the first one before the run).
+  // GET api/record: the last record at or before `time_s` (the first one before the run),
+  // one a millionth of the record step after it counting as at it.
   [[nodiscard]] std::string record_json(double time_s) const;
 
   // The index of the first record whose time is at or after `time_s`.

@@ -87,7 +87,7 @@ async function expectValuesAt(page, log, names) {
   const row = log.rows[state.record.index];
   const next = log.rows[state.record.index + 1];
   assert.ok(sameTime(state.record.t, row[0]), `record ${state.record.index} at ${state.record.t}, the log's at ${row[0]}`);
-  assert.ok(state.record.t <= state.cursor && (!next || next[0] > state.cursor - 1e-9),
+  assert.ok(state.record.t <= state.cursor + 1e-9 && (!next || next[0] > state.cursor + 1e-9),
     `the record shown (t = ${state.record.t}) is the last at or before the cursor (${state.cursor})`);
   for (const name of names) {
     const expected = row[log.column(name)];
@@ -147,6 +147,14 @@ async function exercise(page, log, names, at) {
 
   await scrub(page, at);
   await expectValuesAt(page, log, names);
+  // The arrow keys: one record on, then back.
+  const here = (await replayState(page)).record.index;
+  await page.locator('.plot').first().locator('.u-over').hover();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction((i) => window.cadmusReplay.record?.index === i + 1 && !window.cadmusReplay.recordLoading, here, { timeout: 10_000 });
+  await expectValuesAt(page, log, names);
+  await page.keyboard.press('ArrowLeft');
+  await page.waitForFunction((i) => window.cadmusReplay.record?.index === i && !window.cadmusReplay.recordLoading, here, { timeout: 10_000 });
 
   // A drag over a tenth of the run: the records there at full resolution.
   await dragZoom(page, 0.45, 0.46);

@@ -84,10 +84,20 @@ export class Replay {
     Object.assign(slider, { min: String(this.span[0]), max: String(this.span[1]), step: String(this.stepS) });
     slider.addEventListener('input', () => this.seek(Number(slider.value)));
     $('replay-play').addEventListener('click', () => (this.playing ? this.pause() : this.play()));
+    // Space plays and pauses; the arrows step the cursor one record (with shift, one second).
     document.addEventListener('keydown', (e) => {
-      if (e.key !== ' ' || ['INPUT', 'SELECT', 'BUTTON'].includes(e.target.tagName)) return;
-      e.preventDefault();
-      this.playing ? this.pause() : this.play();
+      if (['INPUT', 'SELECT', 'BUTTON'].includes(e.target.tagName)) return;
+      if (e.key === ' ') {
+        e.preventDefault();
+        this.playing ? this.pause() : this.play();
+      } else if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') {
+        e.preventDefault();
+        const sign = e.key === 'ArrowLeft' ? -1 : 1;
+        // Past the middle between two records, so that rounding in their times never
+        // lands the cursor back on the record it left.
+        const from = this.record?.t ?? this.cursor;
+        this.seek(e.shiftKey ? this.cursor + sign : from + (sign > 0 ? 1.5 : -0.5) * this.stepS);
+      }
     });
   }
 
@@ -226,7 +236,8 @@ export class Replay {
     if (this.cursor >= this.span[1]) this.pause();
   }
 
-  // Every plot marks the events (dashed, orange) and the cursor (solid) on its time axis.
+  // Every plot marks the events (dashed, orange, numbered as in Events) and the cursor
+  // (solid) on its time axis.
   hook(u) {
     if (this.hooked.has(u)) return;
     this.hooked.add(u);
@@ -255,8 +266,9 @@ export class Replay {
     ctx.strokeStyle = 'rgba(230, 120, 0, 0.85)';
     ctx.fillStyle = 'rgba(230, 120, 0, 0.85)';
     ctx.setLineDash([4 * devicePixelRatio, 3 * devicePixelRatio]);
-    for (const e of this.layout.replay.events) {
-      if (e.t == null) continue;
+    ctx.font = `${10 * devicePixelRatio}px sans-serif`;
+    this.layout.replay.events.forEach((e, i) => {
+      if (e.t == null) return;
       const px = x(e.t);
       ctx.beginPath();
       ctx.moveTo(px, top);
@@ -267,7 +279,8 @@ export class Replay {
       ctx.lineTo(px + 6 * devicePixelRatio, top + 4 * devicePixelRatio);
       ctx.lineTo(px, top + 8 * devicePixelRatio);
       ctx.fill();
-    }
+      ctx.fillText(String(i + 1), px + 8 * devicePixelRatio, top + 9 * devicePixelRatio); // its number in Events
+    });
     ctx.setLineDash([]);
     ctx.strokeStyle = 'rgba(20, 20, 20, 0.8)';
     ctx.beginPath();

@@ -231,7 +231,8 @@ TEST(MonitorReplay, TheRecordAtATimeIsTheLastOneAtOrBeforeIt) {
   ReplayServer server(file, {});
   const std::size_t k = 1234;
   const double t = log.record(k)[0];
-  for (const double at : {t, 0.5 * (t + log.record(k + 1)[0])}) {
+  // At its time, a hair before it (a slider's rounding), and halfway to the next one.
+  for (const double at : {t, t - 1e-12, 0.5 * (t + log.record(k + 1)[0])}) {
     const auto j = get(server, "/api/record?t=" + json(at).dump());
     EXPECT_EQ(j["index"], k);
     EXPECT_EQ(j["t"].get<double>(), t);
