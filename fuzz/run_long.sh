@@ -9,6 +9,9 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$1 runs=${2:-10000000}
 shift $(($# > 1 ? 2 : 1))
 targets=("$@")
+# The readers that take a path get each input through a scratch file: in memory
+# (/dev/shm) unless TMPDIR says otherwise, several times faster than on a disk.
+if [[ -z ${TMPDIR:-} && -d /dev/shm && -w /dev/shm ]]; then export TMPDIR=/dev/shm; fi
 if ((${#targets[@]} == 0)); then
   targets=(protoc16 udp_frame log_reader http_request command_json plant_file scenario_file gcode
     fmi_model_description fmu_archive)
