@@ -10,6 +10,7 @@ import { FrameStore } from './store.js';
 import { ScorePanel } from './score.js';
 import { TimingPanel } from './timing.js';
 import { VariableTable } from './variables.js';
+import { Scope } from './scope/scope.js';
 import { antenna } from './view3d/antenna.js';
 import { cnc } from './view3d/cnc.js';
 import { View3D } from './view3d/view3d.js';
@@ -48,6 +49,7 @@ async function start() {
     save();
     plots.rebuild();
   });
+  const scope = new Scope(plots, columns, store, settings, layout.plant);
 
   const count = $('plot-count');
   for (let k = 1; k <= 4; k++) count.append(new Option(String(k), String(k)));
@@ -148,6 +150,7 @@ async function start() {
       return connected;
     },
   };
+  window.cadmusMonitor.scope = scope;
 }
 
 start().catch((error) => {

@@ -1,10 +1,20 @@
 // Live plots with uPlot: one or several plots stacked, each showing the variables the
-// user put on it. The x range either follows the newest data (a window of N seconds) or
-// stays where the user zoomed or panned; "freeze" holds the drawn data still while the
-// run and the stream go on.
+// user put on it, with its legend beside it (scope/legend.js). The x range, shared by all
+// plots, either follows the newest data (a window of N seconds) or stays where the user
+// zoomed or panned or where a trigger put it; "freeze" holds the drawn data still while
+// the run and the stream go on. The scope's cursors (scope/cursors.js) draw on every plot.
+//
+// Sizes: the plots share the height the main column leaves beside the 3D panel, each at
+// least minPlotHeight tall (the column scrolls beyond that), so that a plot never paints
+// over the 3D view or the side panels whatever the window's size.
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { Legend } from './scope/legend.js';
 import { niceTicks, tickLabels } from './ticks.js';
+
+const legendWidth = 190; // px beside each plot
+const minPlotHeight = 150; // px, axes included: at least three ticks at 40 px apart
+const clickSlop = 3; // px a click may move and still be a click
 
 function withAlpha(hex, alpha) {
   const n = parseInt(hex.slice(1), 16);
@@ -19,12 +29,17 @@ export class PlotPanel {
     this.store = store;
     this.settings = settings;
     this.onSettingsChanged = onSettingsChanged;
-    this.plots = []; // { uplot, columns: [column index] }
+    this.plots = []; // { uplot, columns: [column index], entries: legend entries, legend }
     this.following = true;
     this.frozen = false;
     this.range = null; // [min, max] while not following
     this.drawnVersion = -1;
-    new ResizeObserver(() => this.resize()).observe(container);
+    this.cursors = null; // set by the scope
+    this.onRebuild = [];
+    // The main column and the 3D panel beside the plots give the room: watch them, not the
+    // plots' own box, whose height follows the plots.
+    const observer = new ResizeObserver(() => this.resize());
+    for (const e of [container.parentElement, ...container.parentElement.children]) if (e !== container) observer.observe(e);
     this.rebuild();
     const tick = () => {
       this.draw();
@@ -43,15 +58,37 @@ export class PlotPanel {
       const element = document.createElement('div');
       element.className = 'plot';
       element.dataset.plot = String(k);
+      const chart = document.createElement('div');
+      chart.className = 'plot-chart';
+      const legendBox = document.createElement('div');
+      legendBox.dataset.plot = String(k);
+      element.append(chart, legendBox);
       this.container.append(element);
-      this.plots.push({ uplot: new uPlot(this.options(members), this.data(members), element), columns: members });
+      const entries = this.entries(members);
+      const legend = new Legend(legendBox, entries);
+      const plot = { columns: members, entries, legend, uplot: null };
+      plot.uplot = new uPlot(this.options(members, plot), this.data(members), chart);
+      this.plots.push(plot);
     }
     this.drawnVersion = -1;
     this.resize();
     if (this.frozen) this.freeze(true);
+    for (const f of this.onRebuild) f();
   }
 
-  options(members) {
+  // What the legend, the cursors and the CSV name: each variable and its uPlot series
+  // (with the min/max band, its max and min series follow its line).
+  entries(members) {
+    const stride = this.settings.envelope ? 3 : 1;
+    return members.map((i, j) => {
+      const c = this.columns[i];
+      const series = 1 + j * stride;
+      return { name: c.name, unit: c.unit, color: this.settings.vars[c.name].color, column: i, series,
+        max: this.settings.envelope ? series + 1 : null, min: this.settings.envelope ? series + 2 : null };
+    });
+  }
+
+  options(members, plot) {
     const series = [{ label: 't [s]', value: (u, v) => (v == null ? '' : v.toFixed(3)) }];
     const bands = [];
     for (const i of members) {
@@ -83,21 +120,55 @@ export class PlotPanel {
           values: (u, ticks) => tickLabels(ticks),
         },
       ],
-      legend: { live: true },
+      // The legend is our own, beside the plot (scope/legend.js).
+      legend: { show: false },
       cursor: {
+        // The hover is shared by all plots, so every legend reads the same time.
+        sync: { key: 'cadmus-plots', setSeries: false },
         // A drag selects; the selection becomes the range here (not by uPlot itself), so
         // that only the user's gestures, never a resize, stop the view following.
         drag: { x: true, y: false, setScale: false },
         bind: {
-          mousedown: (u, target, handler) => (e) => (e.shiftKey || e.button === 1 ? this.startPan(u, e) : handler(e)),
-          dblclick: () => () => this.live(),
+          mousedown: (u, target, handler) => (e) => this.mousedown(u, e, handler),
+          mouseup: (u, target, handler) => (e) => this.mouseup(u, e, handler),
+          dblclick: () => () => this.dblclick(),
         },
       },
       hooks: {
         setSelect: [(u) => this.selected(u)],
+        setCursor: [(u) => plot.legend.show(u, u.cursor.idx)],
+        setData: [(u) => (u.cursor.idx == null ? plot.legend.show(u, null) : null)],
+        draw: [(u) => this.cursors?.draw(u)],
         ready: [(u) => u.over.addEventListener('wheel', (e) => this.wheel(u, e), { passive: false })],
       },
     };
+  }
+
+  // Shift or the middle button pans; a press on a cursor's line drags the cursor; any
+  // other press may be a click (a cursor placed) or the start of a zoom drag.
+  mousedown(u, e, handler) {
+    if (e.shiftKey || e.button === 1) return this.startPan(u, e);
+    if (this.cursors?.startDrag(u, e)) return null;
+    this.pressedAt = { x: e.clientX, y: e.clientY };
+    return handler(e);
+  }
+
+  mouseup(u, e, handler) {
+    const p = this.pressedAt;
+    this.pressedAt = null;
+    const click = p && Math.abs(e.clientX - p.x) <= clickSlop && Math.abs(e.clientY - p.y) <= clickSlop;
+    if (click && this.cursors && e.button === 0) {
+      // Wait for a possible second click: a double-click goes back to live, places nothing.
+      const t = u.posToVal(e.clientX - u.over.getBoundingClientRect().left, 'x');
+      clearTimeout(this.clickTimer);
+      this.clickTimer = setTimeout(() => this.cursors.place(t), 250);
+    }
+    return handler(e);
+  }
+
+  dblclick() {
+    clearTimeout(this.clickTimer);
+    this.live();
   }
 
   data(members) {
@@ -110,11 +181,35 @@ export class PlotPanel {
     return out;
   }
 
+  // Each plot's share of the height the main column leaves beside its other panels (the
+  // 3D view), never less than minPlotHeight; its width less the legend's.
   resize() {
     const n = Math.max(1, this.plots.length);
-    const width = Math.max(200, this.container.clientWidth - 8);
-    const height = Math.max(160, Math.floor(this.container.clientHeight / n) - 50);
-    for (const p of this.plots) p.uplot.setSize({ width, height });
+    const main = this.container.parentElement;
+    const style = getComputedStyle(main);
+    const gap = parseFloat(style.rowGap) || 0;
+    let room = main.clientHeight - parseFloat(style.paddingTop) - parseFloat(style.paddingBottom);
+    // Only what is stacked above or below the plots takes from their height, not what
+    // stands beside them (the 3D view in a wide window).
+    const own = this.container.getBoundingClientRect();
+    for (const e of main.children) {
+      const box = e.getBoundingClientRect();
+      const stacked = box.left < own.right && box.right > own.left;
+      if (e !== this.container && !e.hidden && stacked) room -= box.height + gap;
+    }
+    const plotGap = 6;
+    const height = Math.max(minPlotHeight, Math.floor(room / n) - plotGap);
+    const width = Math.max(200, this.container.clientWidth - legendWidth - 8);
+    for (const p of this.plots) {
+      if (p.uplot.width !== width || p.uplot.height !== height) p.uplot.setSize({ width, height });
+      p.legend.element.style.height = `${height}px`;
+    }
+  }
+
+  // A trigger's capture (or any script) shows [min, max] on every plot, and holds it.
+  showRange(range) {
+    if (this.frozen) this.freeze(true);
+    this.userRange(range[0], range[1]);
   }
 
   // The user zoomed (a drag) or panned: every plot shows that range, and stops following.

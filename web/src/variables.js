@@ -1,5 +1,6 @@
 // The table of the run's record columns: the newest value of each, whether and on which
-// plot it is drawn, and its colour. Changes are remembered (settings.js).
+// plot it is drawn, and its colour. Changes are remembered (settings.js). The search box
+// above the table (#variable-filter) shows only the rows whose name holds what is typed.
 
 export class VariableTable {
   constructor(tbody, columns, settings, onChange) {
@@ -8,7 +9,15 @@ export class VariableTable {
     this.settings = settings;
     this.onChange = onChange;
     this.valueCells = [];
+    this.filter = document.getElementById('variable-filter');
+    this.filter?.addEventListener('input', () => this.applyFilter());
     this.build();
+  }
+
+  // Case-insensitive substring of the name; an empty box shows every row.
+  applyFilter() {
+    const wanted = (this.filter?.value ?? '').trim().toLowerCase();
+    for (const tr of this.tbody.rows) tr.hidden = wanted !== '' && !tr.dataset.column.toLowerCase().includes(wanted);
   }
 
   build() {
@@ -49,6 +58,7 @@ export class VariableTable {
         return tr;
       }),
     );
+    this.applyFilter();
   }
 
   // The newest value of every column, four significant digits.

@@ -1,0 +1,79 @@
+// A plot's legend, beside the plot: each variable's colour, name and unit, and its value
+// at the hovered time while the pointer is over any plot (the plots' hover is shared),
+// else its last drawn value. The same text is drawn into the PNG export (export.js).
+import { formatValue } from '../variables.js';
+
+export class Legend {
+  // entries: [{ name, unit, color, series }], series being the uPlot series index.
+  constructor(element, entries) {
+    this.element = element;
+    this.entries = entries;
+    this.element.className = 'legend';
+    const head = document.createElement('div');
+    head.className = 'legend-time';
+    this.timeCell = head;
+    this.valueCells = entries.map((e) => {
+      const row = document.createElement('div');
+      row.className = 'legend-row';
+      row.dataset.column = e.name;
+      const swatch = document.createElement('span');
+      swatch.className = 'swatch';
+      swatch.style.background = e.color;
+      const name = document.createElement('span');
+      name.className = 'legend-name';
+      name.textContent = e.unit ? `${e.name} [${e.unit}]` : e.name;
+      name.title = name.textContent;
+      const value = document.createElement('span');
+      value.className = 'legend-value';
+      row.append(swatch, name, value);
+      this.element.append(row);
+      return value;
+    });
+    this.element.prepend(head);
+    this.lines = { time: '', values: entries.map(() => '') };
+  }
+
+  // idx: the hovered data index, or null for the last point.
+  show(u, idx) {
+    const time = u.data[0];
+    if (!time || !time.length) return this.set('no data yet', this.entries.map(() => '–'));
+    const hovering = idx != null && idx < time.length;
+    const i = hovering ? idx : time.length - 1;
+    const values = this.entries.map((e) => {
+      const v = u.data[e.series]?.[i];
+      return v == null ? '–' : formatValue(v);
+    });
+    this.set(`${hovering ? 'at' : 'last,'} t = ${time[i].toFixed(3)} s`, values);
+    this.element.classList.toggle('hovering', hovering);
+  }
+
+  set(time, values) {
+    if (time !== this.lines.time) this.timeCell.textContent = time;
+    values.forEach((v, k) => {
+      if (v !== this.lines.values[k]) this.valueCells[k].textContent = v;
+    });
+    this.lines = { time, values };
+  }
+
+  // Draws the legend as shown into a 2D context at (x, y), `width` wide: for the PNG.
+  paint(ctx, x, y, width, scale) {
+    const line = 18 * scale;
+    ctx.save();
+    ctx.font = `${12 * scale}px system-ui, sans-serif`;
+    ctx.textBaseline = 'middle';
+    ctx.fillStyle = '#556';
+    ctx.fillText(this.lines.time, x + 4 * scale, y + line / 2, width - 8 * scale);
+    this.entries.forEach((e, k) => {
+      const cy = y + line * (k + 1.5);
+      ctx.fillStyle = e.color;
+      ctx.fillRect(x + 4 * scale, cy - 5 * scale, 10 * scale, 10 * scale);
+      ctx.fillStyle = '#222';
+      const label = e.unit ? `${e.name} [${e.unit}]` : e.name;
+      ctx.fillText(label, x + 20 * scale, cy, width * 0.6 - 20 * scale);
+      ctx.textAlign = 'right';
+      ctx.fillText(this.lines.values[k], x + width - 4 * scale, cy, width * 0.4 - 4 * scale);
+      ctx.textAlign = 'left';
+    });
+    ctx.restore();
+  }
+}
