@@ -21,6 +21,10 @@ if(CADMUS_NODE)
   add_test(NAME web_ticks
     COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/ticks.test.mjs)
   set_tests_properties(web_ticks PROPERTIES LABELS unit)
+  # The scope's trigger (web/src/scope/trigger.js) on decimated frames.
+  add_test(NAME web_trigger
+    COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/web/trigger.test.mjs)
+  set_tests_properties(web_trigger PROPERTIES LABELS unit)
 endif()
 find_program(CADMUS_CHROMIUM NAMES chromium chromium-browser PATHS /usr/bin)
 if(NOT CADMUS_NODE OR NOT CADMUS_CHROMIUM OR NOT TARGET cadmus_web)
@@ -54,3 +58,20 @@ set_tests_properties(browser_cnc_part PROPERTIES
   TIMEOUT 300
   FIXTURES_REQUIRED cnc_forces
   ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_CNC_DIR=${PROJECT_BINARY_DIR}/tests/cnc;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")
+
+# The page's layout at 1280x720 and 1920x1080 (no overlap), and the scope tools (cursors,
+# legends, export, filter, trigger) against the fixture; screenshots in ${browser_out}/screenshots.
+set(fixture_env "CADMUS_FIXTURE=$<TARGET_FILE:monitor_fixture>;CADMUS_PLANT_YAML=${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml;CADMUS_PLANT_CACHE=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_WEB_ROOT=${CADMUS_WEB_ROOT};CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out}")
+foreach(name layout scope)
+  add_test(NAME browser_${name}
+    COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
+  set_tests_properties(browser_${name} PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT "${fixture_env}")
+endforeach()
+
+# The trigger catching a sensor bias injected from the page in a real `cadmus run`.
+add_test(NAME browser_scope_fault
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/scope_fault.test.mjs)
+set_tests_properties(browser_scope_fault PROPERTIES
+  LABELS browser
+  TIMEOUT 300
+  ENVIRONMENT "CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_SCOPE_FAULT_SCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/scenarios/spindle_scope_fault.yaml;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out};PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")

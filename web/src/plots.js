@@ -35,6 +35,7 @@ export class PlotPanel {
     this.range = null; // [min, max] while not following
     this.drawnVersion = -1;
     this.cursors = null; // set by the scope
+    this.overlays = []; // (uplot, plot) => void: what the scope draws over the plots
     this.onRebuild = [];
     // The main column and the 3D panel beside the plots give the room: watch them, not the
     // plots' own box, whose height follows the plots.
@@ -138,7 +139,10 @@ export class PlotPanel {
         setSelect: [(u) => this.selected(u)],
         setCursor: [(u) => plot.legend.show(u, u.cursor.idx)],
         setData: [(u) => (u.cursor.idx == null ? plot.legend.show(u, null) : null)],
-        draw: [(u) => this.cursors?.draw(u)],
+        draw: [(u) => {
+          for (const f of this.overlays) f(u, plot);
+          this.cursors?.draw(u);
+        }],
         ready: [(u) => u.over.addEventListener('wheel', (e) => this.wheel(u, e), { passive: false })],
       },
     };

@@ -3,6 +3,14 @@
 // else its last drawn value. The same text is drawn into the PNG export (export.js).
 import { formatValue } from '../variables.js';
 
+// The text, shortened with an ellipsis until it fits `width` (as the page's legend does).
+function fit(ctx, text, width) {
+  if (ctx.measureText(text).width <= width) return text;
+  let n = text.length;
+  while (n > 1 && ctx.measureText(`${text.slice(0, n)}…`).width > width) n -= 1;
+  return `${text.slice(0, n)}…`;
+}
+
 export class Legend {
   // entries: [{ name, unit, color, series }], series being the uPlot series index.
   constructor(element, entries) {
@@ -69,9 +77,9 @@ export class Legend {
       ctx.fillRect(x + 4 * scale, cy - 5 * scale, 10 * scale, 10 * scale);
       ctx.fillStyle = '#222';
       const label = e.unit ? `${e.name} [${e.unit}]` : e.name;
-      ctx.fillText(label, x + 20 * scale, cy, width * 0.6 - 20 * scale);
+      ctx.fillText(fit(ctx, label, width * 0.65 - 20 * scale), x + 20 * scale, cy);
       ctx.textAlign = 'right';
-      ctx.fillText(this.lines.values[k], x + width - 4 * scale, cy, width * 0.4 - 4 * scale);
+      ctx.fillText(this.lines.values[k], x + width - 4 * scale, cy);
       ctx.textAlign = 'left';
     });
     ctx.restore();

@@ -25,7 +25,46 @@ export class TriggerPanel {
       this.show();
     });
     setInterval(() => this.poll(), 100);
+    panel.overlays.push((u, plot) => this.draw(u, plot));
     this.show();
+  }
+
+  // Over the plot that holds the trigger's variable: the level (dashed) while armed or
+  // holding, and a "T" line at the capture's trigger time.
+  draw(u, plot) {
+    const tr = this.trigger;
+    const entry = plot.entries.find((e) => e.column === tr.column);
+    if (tr.state === 'off' || !entry) return;
+    const ctx = u.ctx;
+    const { left, top, width, height } = u.bbox;
+    const scaleKey = u.series[entry.series]?.scale ?? 'y';
+    ctx.save();
+    ctx.strokeStyle = '#c05000';
+    ctx.fillStyle = '#c05000';
+    ctx.lineWidth = devicePixelRatio;
+    ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+    const y = Math.round(u.valToPos(tr.level, scaleKey, true));
+    if (y >= top && y <= top + height) {
+      ctx.setLineDash([4, 4]);
+      ctx.beginPath();
+      ctx.moveTo(left, y);
+      ctx.lineTo(left + width, y);
+      ctx.stroke();
+      ctx.fillText('trigger', left + 3 * devicePixelRatio, y - 3 * devicePixelRatio);
+    }
+    const capture = tr.pending ?? tr.capture;
+    if (capture) {
+      const x = Math.round(u.valToPos(capture.t, 'x', true));
+      if (x >= left && x <= left + width) {
+        ctx.setLineDash([2, 3]);
+        ctx.beginPath();
+        ctx.moveTo(x, top);
+        ctx.lineTo(x, top + height);
+        ctx.stroke();
+        ctx.fillText('T', x + 3 * devicePixelRatio, top + height - 4 * devicePixelRatio);
+      }
+    }
+    ctx.restore();
   }
 
   // The plotted variables, kept in step with the variable table.
