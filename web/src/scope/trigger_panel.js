@@ -50,7 +50,9 @@ export class TriggerPanel {
       ctx.moveTo(left, y);
       ctx.lineTo(left + width, y);
       ctx.stroke();
-      ctx.fillText('trigger', left + 3 * devicePixelRatio, y - 3 * devicePixelRatio);
+      ctx.textAlign = 'right';
+      ctx.fillText('trigger level', left + width - 3 * devicePixelRatio, y - 3 * devicePixelRatio);
+      ctx.textAlign = 'left';
     }
     const capture = tr.pending ?? tr.capture;
     if (capture) {
