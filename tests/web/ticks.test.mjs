@@ -22,6 +22,20 @@ test('at least three ticks, at one 1-2-5 step, inside the range', () => {
   }
 });
 
+test('a short plot (few ticks wanted) still gets a 1-2-5 step, never a bare min, middle, max', () => {
+  for (const target of [2, 3, 4]) {
+    for (const [min, max] of [...cases, [-20, 96], [-4.1, 1.3], [119.8, 125.7]]) {
+      if (min === max) continue;
+      const ticks = niceTicks(min, max, target);
+      assert.ok(ticks.length >= 3, `${min}..${max} for ${target}: ${ticks}`);
+      const step = ticks[1] - ticks[0];
+      const mantissa = step / 10 ** Math.floor(Math.log10(step) + 1e-9);
+      assert.ok([1, 2, 5].some((m) => Math.abs(mantissa - m) < 1e-6), `${min}..${max} for ${target}: step ${step}`);
+    }
+  }
+  assert.deepEqual(niceTicks(-20, 96, 3), [-20, 0, 20, 40, 60, 80]);
+});
+
 test('labels tell neighbouring ticks apart and carry the size as an SI prefix', () => {
   for (const [min, max] of cases) {
     const labels = tickLabels(niceTicks(min, max));

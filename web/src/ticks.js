@@ -16,14 +16,19 @@ export function niceTicks(min, max, target = 5) {
     max += pad;
   }
   // The finest 1-2-5 step that gives no more than 2 x target - 1 ticks, and at least 3.
+  // A small target (a short plot) may fall between two steps, one giving too many and the
+  // next fewer than 3 (-20..96 for 3: 20 gives six, 50 gives two): then the coarsest step
+  // that still gives 3, so that the ticks stay at a 1-2-5 step.
   const magnitude = 10 ** Math.floor(Math.log10((max - min) / target));
+  let coarsest = null;
   for (const m of [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50]) {
     const step = m * magnitude;
     const ticks = [];
     for (let k = Math.ceil(min / step - 1e-9); k * step <= max + step * 1e-9; k++) ticks.push(k === 0 ? 0 : k * step);
     if (ticks.length >= 3 && ticks.length <= 2 * target - 1) return ticks;
+    if (ticks.length >= 3) coarsest = ticks;
   }
-  return [min, (min + max) / 2, max];
+  return coarsest ?? [min, (min + max) / 2, max];
 }
 
 // Labels for the ticks, all with one SI prefix (from the largest magnitude) and as many
