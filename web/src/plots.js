@@ -226,7 +226,7 @@ export class PlotPanel {
 
   selected(u) {
     const { left, width } = u.select;
-    if (width < 2) return;
+    if (width <= clickSlop) return; // a click (a cursor), not a zoom
     const range = [u.posToVal(left, 'x'), u.posToVal(left + width, 'x')];
     u.setSelect({ left: 0, top: 0, width: 0, height: 0 }, false);
     this.userRange(...range);
