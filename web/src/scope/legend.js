@@ -77,7 +77,8 @@ export class Legend {
       ctx.fillRect(x + 4 * scale, cy - 5 * scale, 10 * scale, 10 * scale);
       ctx.fillStyle = '#222';
       const label = e.unit ? `${e.name} [${e.unit}]` : e.name;
-      ctx.fillText(fit(ctx, label, width * 0.65 - 20 * scale), x + 20 * scale, cy);
+      const valueWidth = ctx.measureText(this.lines.values[k]).width;
+      ctx.fillText(fit(ctx, label, width - 32 * scale - valueWidth), x + 20 * scale, cy);
       ctx.textAlign = 'right';
       ctx.fillText(this.lines.values[k], x + width - 4 * scale, cy);
       ctx.textAlign = 'left';
