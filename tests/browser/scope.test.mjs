@@ -224,6 +224,44 @@ async function exports(page, size) {
   await page.dblclick('.plot .u-over'); // back to live
 }
 
+// With the min/max band drawn, the CSV has each variable's min and max after it, and
+// every value is the store's for the frame of that row's time.
+async function bandCSV(page, size) {
+  await page.check('#envelope');
+  await page.click('#btn-freeze');
+  await settle(page);
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#btn-export-csv')]);
+  const file = path.join(screenshotDir(), `scope-view-band-${size.width}x${size.height}.csv`);
+  await download.saveAs(file);
+  await page.click('#btn-freeze');
+  await page.uncheck('#envelope');
+  const text = readFileSync(file, 'utf8');
+  const header = text.split('\n')[0].split(',');
+  const i = header.indexOf('omega [rad/s]');
+  assert.deepEqual(header.slice(i, i + 3), ['omega [rad/s]', 'omega min [rad/s]', 'omega max [rad/s]']);
+  const problems = await page.evaluate((csv) => {
+    const m = window.cadmusMonitor;
+    const [head, ...lines] = csv.trimEnd().split('\n');
+    const titles = head.split(',');
+    const index = new Map(m.store.time.map((t, k) => [t, k]));
+    const out = [];
+    if (lines.length < 10) out.push(`only ${lines.length} rows`);
+    for (const line of lines) {
+      const cells = line.split(',').map(Number);
+      const k = index.get(cells[0]);
+      if (k === undefined) { out.push(`no frame at ${cells[0]}`); continue; }
+      titles.slice(1).forEach((title, j) => {
+        const [, name, kind] = title.match(/^(\S+)(?: (min|max))?(?: \[.*\])?$/);
+        const c = m.layout.columns.findIndex((x) => x.name === name);
+        const want = (kind === 'min' ? m.store.lo : kind === 'max' ? m.store.hi : m.store.last)[c][k];
+        if (cells[j + 1] !== want) out.push(`${title} at ${cells[0]}: ${cells[j + 1]} against ${want}`);
+      });
+    }
+    return out;
+  }, text);
+  assert.deepEqual(problems, [], `${size.width}x${size.height}: the band's CSV`);
+}
+
 async function filter(page) {
   const visible = () => page.$$eval('#variable-table tbody tr', (rows) => rows.filter((r) => !r.hidden).map((r) => r.dataset.column));
   const all = await visible();
@@ -257,6 +295,7 @@ test('scope tools: cursors, legends, export and the filter at both sizes', { tim
     await legends(page, size);
     await exports(page, size);
     await page.click('#btn-freeze');
+    await bandCSV(page, size);
   }
   assert.deepEqual(problems, [], 'no script errors on the page');
 });
