@@ -40,6 +40,10 @@ test('no overlap at 1280x720 and 1920x1080 with up to four plots and the 3D view
   const fixture = startFixture(200);
   const { page, problems } = await openMonitor(t, fixture);
   assert.equal(await page.isVisible('#view3d canvas'), true, 'the 3D view is open');
+  // Something moving on the plots for the screenshots: the spindle speeding up.
+  await page.selectOption('#edit-variable', 'torque_command');
+  await page.fill('#edit-value', '1');
+  await page.click('#btn-set');
   for (const size of sizes) {
     await resizeTo(page, size);
     for (let count = 1; count <= 4; count++) {
