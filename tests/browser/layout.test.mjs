@@ -28,6 +28,11 @@ function boxes() {
     const legend = p.querySelector('.legend');
     if (legend) out[`legend${k + 1}`] = box(legend);
   });
+  // A side panel whose content is wider than itself hides part of it (a scroll bar).
+  out.sideOverflow = ['left', 'right'].filter((id) => {
+    const e = document.getElementById(id);
+    return e.scrollWidth > e.clientWidth + 1;
+  });
   out.scrollWidth = document.documentElement.scrollWidth;
   out.innerWidth = innerWidth;
   return out;
@@ -74,6 +79,7 @@ test('no overlap at 1280x720 and 1920x1080 with up to four plots and the 3D view
         }
       }
       assert.ok(b.scrollWidth <= b.innerWidth, `${where}: the page is wider than the window`);
+      assert.deepEqual(b.sideOverflow, [], `${where}: a side panel's content is wider than the panel`);
     }
     await page.screenshot({ path: screenshotPath('layout', 'antenna', size) });
   }
