@@ -62,11 +62,13 @@ set_tests_properties(browser_cnc_part PROPERTIES
 # The page's layout at 1280x720 and 1920x1080 (no overlap), and the scope tools (cursors,
 # legends, export, filter, trigger) against the fixture; screenshots in ${browser_out}/screenshots.
 set(fixture_env "CADMUS_FIXTURE=$<TARGET_FILE:monitor_fixture>;CADMUS_PLANT_YAML=${PROJECT_SOURCE_DIR}/scenarios/spindle/spindle_ode.yaml;CADMUS_PLANT_CACHE=${PROJECT_BINARY_DIR}/tests/plant-cache;CADMUS_WEB_ROOT=${CADMUS_WEB_ROOT};CADMUS_NODE_MODULES=${CADMUS_WEB_NODE_MODULES};CADMUS_CHROMIUM=${CADMUS_CHROMIUM};CADMUS_BROWSER_OUT=${browser_out}")
-foreach(name layout scope)
-  add_test(NAME browser_${name}
-    COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/${name}.test.mjs)
-  set_tests_properties(browser_${name} PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT "${fixture_env}")
-endforeach()
+add_test(NAME browser_layout
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/layout.test.mjs)
+set_tests_properties(browser_layout PROPERTIES LABELS browser TIMEOUT 300
+  ENVIRONMENT "${fixture_env};CADMUS_EXE=$<TARGET_FILE:cadmus>;CADMUS_ANTENNA_SCENARIO=${PROJECT_SOURCE_DIR}/scenarios/antenna/antenna_lockstep_pty.yaml;CADMUS_CACHE_DIR=${PROJECT_BINARY_DIR}/tests/plant-cache;PATH=${PROJECT_BINARY_DIR}/firmware:$ENV{PATH}")
+add_test(NAME browser_scope
+  COMMAND ${CADMUS_NODE} --test --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/browser/scope.test.mjs)
+set_tests_properties(browser_scope PROPERTIES LABELS browser TIMEOUT 300 ENVIRONMENT "${fixture_env}")
 
 # The trigger catching a sensor bias injected from the page in a real `cadmus run`.
 add_test(NAME browser_scope_fault
