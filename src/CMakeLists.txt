@@ -57,6 +57,10 @@ cadmus_layer(core SHARED SOURCES ${core_sources}
   LIBS Eigen3::Eigen fmt::fmt)
 # The error category is the same object for every library and plant.
 target_link_libraries(cadmus_core PUBLIC Eigen3::Eigen)
+# The same objects once more as an archive: what a plant that runs inside another
+# program links, its symbols hidden (an exported FMU's plant, BuildOptions::self_contained).
+add_library(cadmus_core_embed STATIC $<TARGET_OBJECTS:cadmus_core>)
+set_target_properties(cadmus_core_embed PROPERTIES LINKER_LANGUAGE CXX)
 
 # plant: a compiled plant loaded, its variables as handles.
 cadmus_layer(plant SOURCES plant/plant.cpp
@@ -152,7 +156,7 @@ foreach(v 2 3)
   target_compile_options(cadmus_fmu_wrapper_fmi${v} PRIVATE -Wall -Wextra -Werror)
   set_target_properties(cadmus_fmu_wrapper_fmi${v} PROPERTIES PREFIX "" C_STANDARD 99 C_VISIBILITY_PRESET hidden)
   target_link_libraries(cadmus_fmu_wrapper_fmi${v} PRIVATE m ${CMAKE_DL_LIBS})
-  add_dependencies(cadmus_fmi cadmus_fmu_wrapper_fmi${v})
+  add_dependencies(cadmus_fmi cadmus_fmu_wrapper_fmi${v} cadmus_core_embed)
 endforeach()
 target_compile_definitions(cadmus_fmi PRIVATE CADMUS_FMU_WRAPPER_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 

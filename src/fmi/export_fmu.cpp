@@ -240,7 +240,10 @@ std::string export_fmu(const fs::path& plant_file, const fs::path& out, int vers
   plantdef::Diagnostics d(plant_file.string());
   plantdef::PlantSpec spec;
   if (!plantdef::check_plant(plant_file, d, spec)) throw Error(ErrorCode::validation, d.data());
-  const auto options = plantdef::default_build_options();
+  auto options = plantdef::default_build_options();
+  // The FMU carries the model library inside its plant: a host that is Cadmus (of
+  // another version, perhaps) has its own libcadmus_core.so loaded already.
+  options.self_contained = true;
   const auto built = plantdef::build_plant(spec, options);
   const auto plant = plant::Plant::load(built.shared_object);
   const std::string token = "{cadmus-plant-" + spec.name + "-" + built.shared_object.parent_path().filename().string() + "}";
@@ -251,7 +254,6 @@ std::string export_fmu(const fs::path& plant_file, const fs::path& out, int vers
   a.text("modelDescription.xml", model_description(plant, spec, token, version, obstacle.empty()));
   a.file("binaries/" + platform + "/" + spec.name + ".so", wrapper);
   a.file("resources/plant.so", built.shared_object);
-  a.file("resources/libcadmus_core.so", options.library_dir / "libcadmus_core.so");
   a.close();
   if (obstacle.empty()) return "";
   return fmt::format("{}: the FMU offers Co-Simulation only, no Model Exchange: {}", plant_file.string(), obstacle);

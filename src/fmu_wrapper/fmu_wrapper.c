@@ -42,7 +42,6 @@ typedef fmi3Status Status;
 
 typedef struct {
   char name[128];
-  void* core;
   void* lib;
   const cadmus_plant_abi* abi;
   void* plant;
@@ -110,10 +109,8 @@ static size_t type_size(int32_t type) {
 
 static int open_plant(Wrapper* w, const char* resources) {
   char path[4096];
-  /* The plant links libcadmus_core.so; the copy in resources is loaded first
-   * so that the plant's reference to it is met by soname. */
-  snprintf(path, sizeof path, "%s/libcadmus_core.so", resources);
-  w->core = dlopen(path, RTLD_NOW | RTLD_GLOBAL);
+  /* The plant carries the model library inside it, its symbols hidden: it
+   * needs nothing else of Cadmus, and binds to nothing of the host's. */
   snprintf(path, sizeof path, "%s/plant.so", resources);
   w->lib = dlopen(path, RTLD_NOW | RTLD_LOCAL);
   if (!w->lib) {
@@ -154,7 +151,6 @@ static void close_wrapper(Wrapper* w) {
   if (!w) return;
   if (w->abi && w->plant) w->abi->destroy(w->plant);
   if (w->lib) dlclose(w->lib);
-  if (w->core) dlclose(w->core);
   free(w->variable);
   free(w->element);
   free(w->dx);

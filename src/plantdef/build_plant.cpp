@@ -60,6 +60,12 @@ fs::path find_compiler(const std::string& compiler) {
 }
 
 // Everything the shared object depends on goes into its key.
+// What a plant links the model library from: the shared one, or the archive of the
+// same objects whose symbols the link hides (BuildOptions::self_contained).
+const char* core_library(const BuildOptions& options) {
+  return options.self_contained ? "libcadmus_core_embed.a" : "libcadmus_core.so";
+}
+
 std::string cache_key(const std::string& source, const fs::path& compiler,
                       const BuildOptions& options) {
   Fnv1a h;
@@ -69,7 +75,7 @@ std::string cache_key(const std::string& source, const fs::path& compiler,
   h.add(std::to_string(fs::file_size(compiler, ec)));
   h.add(std::to_string(fs::last_write_time(compiler, ec).time_since_epoch().count()));
   for (const auto& f : options.flags) h.add(f);
-  const fs::path library = options.library_dir / "libcadmus_core.so";
+  const fs::path library = options.library_dir / core_library(options);
   h.add(library.string());
   h.add(std::to_string(fs::file_size(library, ec)));
   h.add(std::to_string(fs::last_write_time(library, ec).time_since_epoch().count()));
@@ -163,7 +169,13 @@ BuildResult build_plant(const PlantSpec& spec, const BuildOptions& options) {
   args.push_back("-I" + options.include_dir.string());
   args.insert(args.end(), {"-o", (work / "plant.so").string(), (work / "plant.cpp").string()});
   const std::string libdir = options.library_dir.string();
-  args.insert(args.end(), {"-L" + libdir, "-Wl,-rpath," + libdir, "-lcadmus_core"});
+  if (options.self_contained) {
+    // --exclude-libs: the archive's symbols stay inside the plant, bound to its own
+    // copy even where the loading program has the same names.
+    args.insert(args.end(), {(options.library_dir / core_library(options)).string(), "-Wl,--exclude-libs,ALL", "-lfmt"});
+  } else {
+    args.insert(args.end(), {"-L" + libdir, "-Wl,-rpath," + libdir, "-lcadmus_core"});
+  }
   const int status = run_compiler(compiler, args, work / "build.log");
   if (status != 0) {
     const std::string log = read_file(work / "build.log");

@@ -19,6 +19,10 @@ struct BuildOptions {
   std::vector<std::string> flags;     // -std=c++20 -O3 -fPIC -shared ...
   std::filesystem::path include_dir;  // Cadmus's public headers
   std::filesystem::path library_dir;  // where libcadmus_core.so is, linked by every plant
+  // Link the model library into the plant, its symbols hidden (libcadmus_core_embed.a),
+  // instead of against libcadmus_core.so: a plant that must run in another program,
+  // which may have loaded a libcadmus_core.so of its own (an exported FMU).
+  bool self_contained = false;
   // Called with the compiler's warnings about the plant's code (at plant.yaml
   // lines), again on a cached build; default_build_options() prints them on
   // stderr. Empty: only BuildResult::warnings has them.

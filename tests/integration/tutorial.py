@@ -5,7 +5,11 @@ lines must appear in what its commands printed, in order. The reader's clone is 
 ~/cadmus under a fresh HOME that links to this source tree's firmware/ and this build.
 The one command not run is `make build`: this test runs inside that build.
 
-usage: tutorial.py SOURCE_DIR BUILD_DIR WORK_DIR"""
+The reader's `cc` is the system's, unless the build's C flags are not empty (the
+sanitizer build's): its firmware library then carries their instrumentation, so `cc`
+is that build's compiler with those flags, as a reader's own build of it would need.
+
+usage: tutorial.py SOURCE_DIR BUILD_DIR WORK_DIR [C_COMPILER C_FLAGS]"""
 import os
 import re
 import shutil
@@ -49,7 +53,16 @@ failures = []
 if len(files) < 5 or len(runs) < 10:
     failures.append(f"{doc_path}: only {len(files)} files and {len(runs)} commands found")
 
-env = {"HOME": home, "PATH": "/usr/bin:/bin", "LC_ALL": "C", "MPLBACKEND": "Agg"}
+path = "/usr/bin:/bin"
+c_compiler, c_flags = (sys.argv[4:6] + ["", ""])[:2]
+if c_flags.strip():
+    tools = os.path.join(work, "bin")
+    os.makedirs(tools)
+    with open(os.path.join(tools, "cc"), "w") as f:
+        f.write(f'#!/bin/sh\nexec {c_compiler} {c_flags} "$@"\n')
+    os.chmod(os.path.join(tools, "cc"), 0o755)
+    path = f"{tools}:{path}"
+env = {"HOME": home, "PATH": path, "LC_ALL": "C", "MPLBACKEND": "Agg"}
 done = subprocess.run(["bash", "-c", "\n".join(script)], cwd=home, env=env, capture_output=True, text=True,
                       timeout=900)
 output = done.stdout + done.stderr  # stderr lines are checked by content, not position

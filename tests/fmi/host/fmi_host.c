@@ -253,6 +253,11 @@ int main(int argc, char** argv) {
         continuous(c);
       }
     }
+    /* As every host ends: the FMU frees what it took (checked under ASan). */
+    Status2 (*terminate)(Instance) = need("fmi2Terminate");
+    void (*free_instance)(Instance) = need("fmi2FreeInstance");
+    if (terminate(c) > 1) die("fmi2Terminate failed", NULL);
+    free_instance(c);
   } else {
     snprintf(resources, sizeof resources, "%s/resources/", dir);
     Instance (*instantiate_cs)(const char*, const char*, const char*, bool, bool, bool, bool, const unsigned*, size_t,
@@ -309,6 +314,11 @@ int main(int argc, char** argv) {
         continuous(c);
       }
     }
+    int (*terminate)(Instance) = need("fmi3Terminate");
+    void (*free_instance)(Instance) = need("fmi3FreeInstance");
+    if (terminate(c) > 1) die("fmi3Terminate failed", NULL);
+    free_instance(c);
   }
+  dlclose(lib);
   return 0;
 }
