@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -124,6 +125,34 @@ TEST_P(Export, TheModelDescriptionCarriesUnitsCausalityAndRanges) {
   EXPECT_EQ(p.variables()[p.index_of("speed_rpm")].kind, Kind::output);
   EXPECT_EQ(p.variables()[p.index_of("J")].kind, Kind::constant);
   EXPECT_EQ(p.sample_time_s(), 0.001) << "the DefaultExperiment stepSize is the plant's period";
+}
+
+// The FMU's plant carries the model library inside it (the CNC plant calls its
+// backlash and friction code) and offers a host no symbol of Cadmus's but its
+// entry point: a host that has loaded a libcadmus_core.so of its own, Cadmus
+// itself, must not bind the FMU's plant to that one.
+TEST_P(Export, ThePlantInsideTheFmuOffersNothingOfCadmusButItsEntry) {
+  const fs::path file = fs::path(CADMUS_SOURCE_DIR) / "scenarios/cnc/cnc_3axis_backlash.yaml";
+  const fs::path dir = fs::path(CADMUS_BINARY_DIR) / "tests" / ("cnc_symbols_fmi" + std::to_string(GetParam()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  cadmus::fmi::export_fmu(file, dir / "cnc.fmu", GetParam());
+  const std::string unzip = "python3 -c 'import sys, zipfile; zipfile.ZipFile(sys.argv[1]).extractall(sys.argv[2])' " +
+                            (dir / "cnc.fmu").string() + " " + (dir / "x").string();
+  ASSERT_EQ(std::system(unzip.c_str()), 0);
+  EXPECT_FALSE(fs::exists(dir / "x/resources/libcadmus_core.so"));
+  const std::string nm = "nm -D --defined-only " + (dir / "x/resources/plant.so").string();
+  FILE* pipe = popen(nm.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::vector<std::string> offered;
+  char line[4096];
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::string s(line);
+    if (s.find("cadmus") != std::string::npos) offered.push_back(s.substr(s.rfind(' ') + 1));
+  }
+  ASSERT_EQ(pclose(pipe), 0) << nm;
+  ASSERT_EQ(offered.size(), 1u) << "first: " << offered.front();
+  EXPECT_EQ(offered.front(), "cadmus_plant_entry\n");
 }
 
 }  // namespace
