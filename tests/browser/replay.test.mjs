@@ -156,10 +156,10 @@ async function exercise(page, log, names, at) {
   await page.keyboard.press('ArrowLeft');
   await page.waitForFunction((i) => window.cadmusReplay.record?.index === i && !window.cadmusReplay.recordLoading, here, { timeout: 10_000 });
 
-  // A drag over a tenth of the run: the records there at full resolution.
-  await dragZoom(page, 0.45, 0.46);
+  // A drag over a thirtieth of the run: the records there at full resolution.
+  await dragZoom(page, 0.45, 0.48);
   const zoomed = await settled(page);
-  assert.ok(zoomed.range[1] - zoomed.range[0] < (last - first) / 50, `zoomed to ${zoomed.range}`);
+  assert.ok(zoomed.range[1] - zoomed.range[0] < (last - first) / 20, `zoomed to ${zoomed.range}`);
   assert.equal(zoomed.data.full, true, 'a zoom shows every record');
   const inside = log.rows.filter((r) => r[0] >= zoomed.range[0] && r[0] <= zoomed.range[1]).length;
   assert.ok(Math.abs(zoomed.data.records - inside) <= 1, `${zoomed.data.records} records in the zoom, ${inside} in the CSV`);

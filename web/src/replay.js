@@ -69,7 +69,7 @@ export class Replay {
       whole.title = 'Show the whole run (also: double-click a plot)';
     }
     const hint = document.querySelector('#left .hint');
-    if (hint) hint.textContent = 'Drag: zoom. Shift+drag: pan. Wheel: zoom. Click: move the cursor. Double-click: whole run.';
+    if (hint) hint.textContent = hint.textContent.replace('Double-click: live', 'Double-click: whole run');
   }
 
   buildBar() {
@@ -241,16 +241,9 @@ export class Replay {
   hook(u) {
     if (this.hooked.has(u)) return;
     this.hooked.add(u);
+    // Added to the plot's own hooks, so that a plot made by a rebuild gets it too; a click
+    // on a plot stays the plots' own (the scope's cursors), the slider moves this cursor.
     u.hooks.draw = [...(u.hooks.draw || []), (plot) => this.mark(plot)];
-    // A click (not a drag) puts the cursor there.
-    let down = null;
-    u.over.addEventListener('mousedown', (e) => {
-      down = [e.clientX, e.clientY];
-    });
-    u.over.addEventListener('click', (e) => {
-      if (!down || Math.hypot(e.clientX - down[0], e.clientY - down[1]) > 3 || e.shiftKey) return;
-      this.seek(u.posToVal(e.offsetX, 'x'));
-    });
     u.redraw(false);
   }
 
