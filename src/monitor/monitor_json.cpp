@@ -29,6 +29,18 @@ json values(std::span<const double> v) {
   return out;
 }
 
+// {"file", "variables": {"x", "y", "z"}, "chord_error_m", "points": [[x, y, z], ...]}, or
+// null for a run without a programmed path.
+json path_json(const ProgrammedPath& path) {
+  if (path.points.empty()) return nullptr;
+  json points = json::array();
+  for (const auto& p : path.points) points.push_back({p[0], p[1], p[2]});
+  return json{{"file", path.file},
+              {"variables", {{"x", path.variables[0]}, {"y", path.variables[1]}, {"z", path.variables[2]}}},
+              {"chord_error_m", path.chord_error_m},
+              {"points", std::move(points)}};
+}
+
 }  // namespace
 
 std::string json_text(const nlohmann::json& value) {
@@ -39,7 +51,7 @@ std::string layout_json(const run::RecordLayout& layout,
                         const std::vector<plant::VariableInfo>& variables,
                         const std::vector<SensorRegister>& sensors, double stream_rate_hz,
                         const std::vector<std::vector<std::string>>& default_plots,
-                        const std::string& view) {
+                        const std::string& view, const ProgrammedPath& path) {
   json columns = json::array();
   for (const auto& c : layout.columns) {
     columns.push_back({{"name", c.name},
@@ -71,7 +83,8 @@ std::string layout_json(const run::RecordLayout& layout,
               {"events", layout.scenario_events},
               {"stream_rate_hz", stream_rate_hz},
               {"default_plots", default_plots},
-              {"view", view}}
+              {"view", view},
+              {"programmed_path", path_json(path)}}
       .dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
@@ -101,6 +114,7 @@ std::string status_json(const run::LiveStatus& s, const MonitorCounters& counter
               {"running", s.running.load(std::memory_order_relaxed)},
               {"ended", status != run::RunStatus::running},
               {"status", run_status_name(status)},
+              {"reason", s.end_reason()},
               {"compute", histogram_json(s.compute)},
               {"latency", histogram_json(s.latency)},
               {"cycle", histogram_json(s.cycle)},

@@ -24,7 +24,7 @@ std::string layout_json(const run::RecordLayout& layout,
                         const std::vector<plant::VariableInfo>& variables,
                         const std::vector<SensorRegister>& sensors, double stream_rate_hz,
                         const std::vector<std::vector<std::string>>& default_plots = {},
-                        const std::string& view = "none");
+                        const std::string& view = "none", const ProgrammedPath& path = {});
 
 // What the monitor itself counts, shown beside the run's status.
 struct MonitorCounters {

@@ -223,7 +223,7 @@ struct MonitorServer::Impl {
     token = token_required && options.token.empty() ? generate_token() : options.token;
     history_frames = static_cast<std::size_t>(history_s * options.stream_rate_hz);
     layout_text = layout_json(layout, variables, options.sensors, options.stream_rate_hz,
-                              options.default_plots, options.view);
+                              options.default_plots, options.view, options.programmed_path);
     listener = listen_on(options.bind_address, options.port);
     port = bound_port(listener.get());
     cookie_name = "cadmus_token_" + std::to_string(port);  // cookies do not tell ports apart

@@ -290,6 +290,7 @@ Executive::Next Executive::next(const Hold& hold) {
   if (ended_by_request(result_)) return Next::end;
   if (scenario_.duration_steps > 0 && plant_.step_index() >= scenario_.duration_steps) {
     result_.status = RunStatus::finished;
+    result_.reason = fmt::format("duration of {:g} s reached", plant_.time_s());
     return Next::end;
   }
   if (hold.at_step >= 0 && plant_.step_index() >= hold.at_step) return Next::hold;
@@ -458,7 +459,7 @@ RunResult Executive::finish() {
   if (options_.live) {
     publish_live(result);
     options_.live->lost_records.store(result.lost_records);
-    options_.live->status.store(result.status);
+    options_.live->end(result.status, result.reason);  // the page says how it ended
     options_.live->running.store(false);
   }
   return std::move(result_);

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "assignment.hpp"
+#include "programmed_path.hpp"
 #include "scenario/parse_scenario.hpp"
 #include "session_impl.hpp"
 
@@ -68,6 +69,7 @@ void Session::Impl::open_monitor() {
   mo.web_root = CADMUS_WEB_ROOT;
   mo.default_plots = first_plots;
   mo.view = spec.monitor.view;
+  mo.programmed_path = programmed_path(spec);
   for (const auto& b : spec.link.registers) {
     if (b.spec.direction == link::Direction::sensor) {
       mo.sensors.push_back({b.spec.id, b.spec.name, b.variable.text()});

@@ -207,12 +207,15 @@ int main(int argc, char** argv) {
           std::chrono::nanoseconds(std::max<std::int64_t>(0, deadline - now)));
     }
     live.running.store(false);
-    live.status.store(loop.stopped() ? cadmus::run::RunStatus::stopped : cadmus::run::RunStatus::finished);
+    // In the executive's words, so that the page's end reason is checked against them.
+    if (loop.stopped()) live.end(cadmus::run::RunStatus::stopped, "stopped from the monitor");
+    else live.end(cadmus::run::RunStatus::finished, "duration of " + std::string(argv[4]) + " s reached");
     monitor.sink().close();
     std::printf("fixture: %s after %lld steps, t = %g s\n", loop.stopped() ? "stopped" : "finished",
                 static_cast<long long>(plant.step_index()), plant.time_s());
     std::fflush(stdout);
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the last frames reach the page
+    // The last frames and a status or two (every 250 ms) reach the page.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
     monitor.stop();
     return 0;
   } catch (const std::exception& e) {

@@ -192,6 +192,7 @@ TEST_F(ExecutiveRuns, AnOfflineRunWaitsForItsRecorderInsteadOfLosingRecords) {
   cadmus::run::Executive executive(plant, *resolved, nullptr, nullptr, {&recorder}, eo);
   const auto result = executive.run();
   EXPECT_EQ(result.status, cadmus::run::RunStatus::finished) << result.reason;
+  EXPECT_EQ(result.reason, "duration of 20 s reached") << "a run that ends on its duration says so";
   EXPECT_EQ(result.lost_records, 0u);
   recorder.close();
   EXPECT_EQ(recorder.written(), 20001u);
@@ -242,6 +243,8 @@ TEST_F(ExecutiveRuns, CommandsPauseStepChangeAndStopARun) {
   recorder.close();
   EXPECT_EQ(result.status, cadmus::run::RunStatus::stopped);
   EXPECT_EQ(result.reason, "stopped from the monitor");
+  EXPECT_EQ(live.status.load(), cadmus::run::RunStatus::stopped);
+  EXPECT_EQ(live.end_reason(), "stopped from the monitor") << "the monitor shows the run's own reason";
   EXPECT_EQ(result.commands_refused, 1u);
   const auto rows = lines_of(work_dir / "commands.csv");
   ASSERT_GE(rows.size(), 4u);

@@ -2,6 +2,7 @@
 // a stream of decimated records and events, and commands to the run (thesis section 6.3.1).
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,15 @@ struct SensorRegister {
   std::string variable;  // what it carries ("omega")
 };
 
+// The tool path a G-code program commands (a scenario's `source: gcode` position
+// references), for the page's CNC view to draw beside the path the axes trace.
+struct ProgrammedPath {
+  std::string file;                           // the program, as the scenario names it
+  std::array<std::string, 3> variables;       // the x, y and z references it feeds ("": none)
+  double chord_error_m = 0.0;                 // how far an arc's chords may leave the circle
+  std::vector<std::array<double, 3>> points;  // metres, in program order; empty: no program
+};
+
 struct MonitorOptions {
   std::string bind_address = "127.0.0.1";  // numeric IPv4 or IPv6, or "localhost"
   int port = 0;                            // 0: any free port (see port())
@@ -35,6 +45,7 @@ struct MonitorOptions {
   std::vector<std::vector<std::string>> default_plots;
   // The page's 3D view, as the scenario names it: "antenna", "cnc" or "none" (no panel).
   std::string view = "none";
+  ProgrammedPath programmed_path;  // the CNC view's programmed path; none when empty
 };
 
 // Runs its own thread from construction to stop(). The layout and variables are copied;

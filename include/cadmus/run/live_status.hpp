@@ -6,10 +6,12 @@
 
 #include "cadmus/run/run_status.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <bit>
 #include <cstdint>
+#include <string_view>
 
 namespace cadmus::run {
 
@@ -37,6 +39,28 @@ struct LiveStatus {
   LiveHistogram compute;                  // per step
   LiveHistogram latency;                  // realtime/scaled wake-up after the deadline
   LiveHistogram cycle;                    // lockstep: from one step's start to the next
+
+  // The run has ended, and why, in the words the run prints ("stalled: no complete set of
+  // commands for 5 s" has status stalled and that reason). The text is written before the
+  // status is stored with release order, and never again, so that a reader whose acquire
+  // load sees the end reads the whole text without a lock. Once per run, from the thread
+  // that ran it; a longer reason is cut to fit (a failure's message may run to lines).
+  void end(RunStatus ended, std::string_view why) noexcept {
+    if (status.load(std::memory_order_relaxed) != RunStatus::running) return;
+    const std::size_t n = std::min(why.size(), reason_.size() - 1);
+    std::copy_n(why.data(), n, reason_.data());
+    reason_length_ = n;
+    status.store(ended, std::memory_order_release);
+  }
+  // Empty while the run goes on (and for an end stored without one).
+  [[nodiscard]] std::string_view end_reason() const noexcept {
+    if (status.load(std::memory_order_acquire) == RunStatus::running) return {};
+    return {reason_.data(), reason_length_};
+  }
+
+ private:
+  std::array<char, 1024> reason_{};
+  std::size_t reason_length_ = 0;
 };
 
 }  // namespace cadmus::run
