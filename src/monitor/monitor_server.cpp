@@ -274,6 +274,14 @@ void MonitorServer::Impl::loop() {
       // Out of memory in a reply or a frame: the run goes on; so does the monitor, next round.
     }
   }
+  // The run's last word before the connections close: the frames and events left in the
+  // sink and the final status (how the run ended), written once without waiting, so that
+  // a page learns the end even from a monitor that does not linger after it.
+  try {
+    next_status_ns = 0;
+    pump(monotonic_ns());
+  } catch (const std::exception&) {
+  }
   connections.clear();
   listener = UniqueFd();  // refuse new connections at once, rather than queue them unanswered
 }

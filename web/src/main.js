@@ -16,16 +16,25 @@ import { View3D } from './view3d/view3d.js';
 
 const $ = (id) => document.getElementById(id);
 
+// The run's own words for its end (the status's reason: "duration of 13.5 s reached",
+// "controller exited with 2"), its first line and at most 90 characters; all of it in the title.
+function endReason(s) {
+  const line = (s.reason || '').split('\n')[0];
+  if (!line) return '';
+  return ` (${line.length > 90 ? `${line.slice(0, 89)}…` : line})`;
+}
+
 // After the end the page keeps the run's last values, plots and score, says how it
 // ended (also once the server has gone), and its run controls are disabled.
 function showRunState(s, connected) {
   const pill = $('run-state');
   let text = 'waiting for the first step';
-  if (s?.ended) text = `ended: ${s.status}${connected ? '' : ' (the monitor has closed; the last values stay)'}`;
+  if (s?.ended) text = `ended: ${s.status}${endReason(s)}${connected ? '' : '; the monitor has closed, the last values stay'}`;
   else if (!connected) text = 'disconnected';
   else if (s?.paused) text = 'paused';
   else if (s?.running) text = 'running';
   pill.textContent = text;
+  pill.title = s?.ended && s.reason ? `run ${s.status}: ${s.reason}` : '';
   pill.className = `pill ${text.split(':')[0].replace(/ .*/, '')}`;
 }
 
@@ -96,6 +105,7 @@ async function start() {
       save,
       latestOf,
       layout.view,
+      { store, path: layout.programmed_path },
     );
   } else {
     $('view3d-panel').hidden = true;

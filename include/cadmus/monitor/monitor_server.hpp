@@ -76,7 +76,8 @@ class MonitorServer {
     double value;
   };
   void set_score(const std::vector<ScoreLine>& score);
-  // Closes every connection and joins the thread; idempotent.
+  // Sends the streams what is left and the final status, closes every connection and
+  // joins the thread; idempotent.
   void stop();
 
  private:

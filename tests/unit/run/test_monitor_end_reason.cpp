@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "cadmus/run/live_status.hpp"
@@ -65,6 +66,34 @@ TEST(MonitorStatus, AReasonThatIsNotUtf8StillMakesJson) {
   const auto j = status_of(m);
   EXPECT_EQ(j["status"], "failed");
   EXPECT_NE(j["reason"].get<std::string>().find("failed"), std::string::npos);
+}
+
+// A monitor that stops as soon as the run has ended (no linger) still tells the open
+// streams how it ended, and sends the last values, before it closes them.
+TEST(MonitorStatus, StoppingSendsTheLastFramesAndTheFinalStatus) {
+  monitor_test::RunningMonitor m;
+  m.status.running = true;
+  monitor_test::StreamClient client(m.port());
+  ASSERT_TRUE(client.ok());
+  const auto is = [](const char* name) { return [name](const monitor_test::SseEvent& e) { return e.event == name; }; };
+  ASSERT_TRUE(client.next(is("history")));
+  ASSERT_TRUE(client.next(is("status")));
+  const double last[] = {2.5, 7.0, 30.0, -1.0, 0.008, 66.8};
+  ASSERT_TRUE(m.server.sink().push(last));
+  m.server.sink().close();
+  m.status.running = false;
+  m.status.end(RunStatus::stalled, "no complete set of commands for 5 s");
+  m.server.stop();
+  bool frame = false;
+  std::optional<json> ended;
+  while (auto e = client.next([](const monitor_test::SseEvent&) { return true; })) {
+    if (e->event == "frame") frame = frame || json::parse(e->data)["t"] == 2.5;
+    if (e->event == "status" && json::parse(e->data)["ended"] == true) ended = json::parse(e->data);
+  }
+  EXPECT_TRUE(frame) << "the last record reached the stream";
+  ASSERT_TRUE(ended) << "no final status before the stream closed";
+  EXPECT_EQ((*ended)["status"], "stalled");
+  EXPECT_EQ((*ended)["reason"], "no complete set of commands for 5 s");
 }
 
 }  // namespace

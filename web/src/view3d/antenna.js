@@ -1,11 +1,25 @@
 // The antenna: a dish on an azimuth turntable and an elevation axis, a cursor where the
 // satellite is (its reference azimuth and elevation), and a wind vane showing the wind's
 // direction and, by its arrow's length, its speed. Angles in radians unless the column's
-// unit says degrees; azimuth about the vertical, elevation up from the horizon.
+// unit says degrees. The plant's frame (docs/models/antenna.md): i = east, j = north,
+// k = up, azimuth from east towards north (counter-clockwise seen from above), elevation
+// up from the horizon. In the scene east is +z, north +x and up +y, so that a turn of
+// the turntable by the azimuth about +y takes the dish from east towards north. A
+// compass on the ground marks north; arcs and labels show both angles as they stand.
+import { Line2 } from 'three/addons/lines/Line2.js';
+import { LineGeometry } from 'three/addons/lines/LineGeometry.js';
+import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { radians } from './view3d.js';
 
 const value = (values, key, fallback = 0) => (values[key] ? values[key].value : fallback);
 const angle = (values, key) => (values[key] ? radians(values[key].value, values[key].unit) : 0);
+
+// A bearing in the plant's frame (from east towards north) as a scene direction.
+const ground = (az, r, y = 0) => [r * Math.sin(az), y, r * Math.cos(az)];
+// Degrees for a label: an azimuth in [0, 360), an elevation as it is.
+export const degrees = (rad) => (rad * 180) / Math.PI;
+export const azimuthText = (rad) => `${(((degrees(rad) % 360) + 360) % 360).toFixed(1)}°`;
+export const elevationText = (rad) => `${degrees(rad).toFixed(1)}°`;
 
 function dish(THREE) {
   // A paraboloid of 1.2 m radius and 0.35 m depth, its axis along +z.
@@ -40,6 +54,39 @@ function vane(THREE) {
   return { group, arrow };
 }
 
+// A line of some pixels' width whose points are set again as the angle it shows moves.
+function arcLine(THREE, colour, width) {
+  const line = new Line2(new LineGeometry(), new LineMaterial({ color: colour, linewidth: width }));
+  line.set = (points) => {
+    const geometry = new LineGeometry();
+    geometry.setPositions(points.flat());
+    line.geometry.dispose();
+    line.geometry = geometry;
+  };
+  return line;
+}
+
+// `n` + 1 points along an arc from 0 to `to` radians, each placed by `at(angle)`.
+const arcPoints = (to, at, n = 48) => Array.from({ length: n + 1 }, (_, i) => at((to * i) / n));
+
+// The compass: a ring, N (red, with an arrow), E, S and W, on the ground round the mount.
+function compass(THREE, scene, label) {
+  const r = 3.6;
+  const ring = new THREE.Mesh(new THREE.RingGeometry(r - 0.03, r + 0.03, 96), new THREE.MeshBasicMaterial({ color: 0x8894a0 }));
+  ring.rotation.x = -Math.PI / 2;
+  ring.position.y = 0.01;
+  const arrow = new THREE.ArrowHelper(new THREE.Vector3(...ground(Math.PI / 2, 1)), new THREE.Vector3(0, 0.02, 0), r, 0xbb2222, 0.5, 0.3);
+  scene.add(ring, arrow);
+  const marks = {};
+  for (const [name, text, az] of [['north', 'N', Math.PI / 2], ['east', 'E', 0], ['south', 'S', -Math.PI / 2], ['west', 'W', Math.PI]]) {
+    const mark = label(name, text, name === 'north' ? 'compass north' : 'compass');
+    mark.position.set(...ground(az, r + 0.45, 0.05));
+    scene.add(mark);
+    marks[name] = mark;
+  }
+  return marks;
+}
+
 export const antenna = {
   name: 'antenna',
   label: 'Antenna',
@@ -53,9 +100,11 @@ export const antenna = {
     { key: 'windSpeed', variable: 'wind_speed', label: 'wind speed' },
   ],
 
-  create(THREE, scene) {
+  create(THREE, scene, context) {
+    const { label } = context;
     const metal = new THREE.MeshStandardMaterial({ color: 0x8899aa, metalness: 0.3, roughness: 0.6 });
     scene.add(new THREE.GridHelper(10, 20, 0xbbbbbb, 0xdddddd));
+    const marks = compass(THREE, scene, label);
     const pedestal = new THREE.Mesh(new THREE.CylinderGeometry(0.35, 0.5, 1.2), metal);
     pedestal.position.y = 0.6;
     scene.add(pedestal);
@@ -77,6 +126,9 @@ export const antenna = {
 
     // The satellite on a sphere of 4.5 m about the elevation axis, and the line of sight.
     const satellite = new THREE.Mesh(new THREE.OctahedronGeometry(0.15), new THREE.MeshStandardMaterial({ color: 0xd62728 }));
+    const satelliteLabel = label('satellite', 'satellite');
+    satelliteLabel.position.y = 0.35;
+    satellite.add(satelliteLabel);
     scene.add(satellite);
     const boresight = new THREE.Line(
       new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3(0, 0, 4.5)]),
@@ -85,24 +137,56 @@ export const antenna = {
     boresight.computeLineDistances();
     tilt.add(boresight);
 
+    // The azimuth on the ground from east, the elevation in the dish's vertical plane
+    // from the horizon, each with its label at the arc's end.
+    const azimuthArc = arcLine(THREE, 0x6a3d9a, context.lineWidth);
+    scene.add(azimuthArc);
+    const azimuthLabel = label('azimuth', 'azimuth');
+    scene.add(azimuthLabel);
+    const elevationArc = arcLine(THREE, 0x6a3d9a, context.lineWidth);
+    const elevationLabel = label('elevation', 'elevation');
+    turntable.add(elevationArc, elevationLabel);
+
     const wind = vane(THREE);
     scene.add(wind.group);
     const centre = new THREE.Vector3(0, 2.0, 0);
 
     return {
       update(values) {
-        turntable.rotation.y = angle(values, 'azimuth');
-        tilt.rotation.x = -angle(values, 'elevation');
-        const az = angle(values, 'satAzimuth'), el = angle(values, 'satElevation');
+        const az = angle(values, 'azimuth'), el = angle(values, 'elevation');
+        turntable.rotation.y = az;
+        tilt.rotation.x = -el;
+        azimuthArc.set(arcPoints(az, (a) => ground(a, 2.4, 0.03)));
+        azimuthLabel.position.set(...ground(az, 2.75, 0.1));
+        azimuthLabel.element.textContent = `azimuth ${azimuthText(az)} from east`;
+        // Beside the right arm of the fork, in the plane the dish tilts in.
+        const pivot = tilt.position.y;
+        elevationArc.set(arcPoints(el, (a) => [0.95, pivot + 1.7 * Math.sin(a), 1.7 * Math.cos(a)]));
+        elevationLabel.position.set(0.95, pivot + 1.95 * Math.sin(el), 1.95 * Math.cos(el));
+        elevationLabel.element.textContent = `elevation ${elevationText(el)}`;
+
+        const satAz = angle(values, 'satAzimuth'), satEl = angle(values, 'satElevation');
         satellite.position.set(
-          centre.x + 4.5 * Math.cos(el) * Math.sin(az),
-          centre.y + 4.5 * Math.sin(el),
-          centre.z + 4.5 * Math.cos(el) * Math.cos(az),
+          centre.x + 4.5 * Math.cos(satEl) * Math.sin(satAz),
+          centre.y + 4.5 * Math.sin(satEl),
+          centre.z + 4.5 * Math.cos(satEl) * Math.cos(satAz),
         );
+        satelliteLabel.element.textContent = `satellite ${azimuthText(satAz)}, ${elevationText(satEl)}`;
         const yaw = angle(values, 'windYaw');
         wind.arrow.setDirection(new THREE.Vector3(Math.sin(yaw), 0, Math.cos(yaw)));
         // 0.3 m of arrow at rest, growing with the speed and capped at 3 m.
         wind.arrow.setLength(Math.min(3, 0.3 + 0.1 * Math.abs(value(values, 'windSpeed'))), 0.3, 0.18);
+      },
+      resize(width, height) {
+        for (const line of [azimuthArc, elevationArc]) line.material.resolution.set(width, height);
+      },
+      // For scripts: the compass marks' and the dish's directions in the scene.
+      inspect() {
+        scene.updateMatrixWorld(true);
+        const origin = new THREE.Vector3(0, 0, 0);
+        const mark = (name) => marks[name].getWorldPosition(new THREE.Vector3()).sub(origin).setY(0).normalize();
+        const look = new THREE.Vector3(0, 0, 1).transformDirection(tilt.matrixWorld);
+        return { north: mark('north'), east: mark('east'), boresight: look };
       },
     };
   },
