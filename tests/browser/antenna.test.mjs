@@ -14,11 +14,12 @@ import { test } from 'node:test';
 import { exitWithin, openMonitor, setting, startCadmus } from './browser_support.mjs';
 import { screenshotsAt } from './views_support.mjs';
 
-// The labels' text for angles in radians: an azimuth in [0, 360) degrees, an elevation as it is.
-const azimuthDegrees = (rad) => `${(((((rad * 180) / Math.PI) % 360) + 360) % 360).toFixed(1)}°`;
-const elevationDegrees = (rad) => `${((rad * 180) / Math.PI).toFixed(1)}°`;
 // The smallest difference of two angles, in (-pi, pi].
 const angleBetween = (a, b) => Math.atan2(Math.sin(a - b), Math.cos(a - b));
+// The labels' text for angles in radians: an azimuth within a half turn of east, an
+// elevation as it is.
+const azimuthDegrees = (rad) => `${((angleBetween(rad, 0) * 180) / Math.PI).toFixed(1)}°`;
+const elevationDegrees = (rad) => `${((rad * 180) / Math.PI).toFixed(1)}°`;
 
 // The view's labels show the bound angles, and its geometry puts the dish where the
 // plant's frame has it: its horizontal look from east towards north (the compass's N

@@ -10,6 +10,7 @@ import path from 'node:path';
 import { test } from 'node:test';
 
 import { openMonitor, setting } from './browser_support.mjs';
+import { screenshotsAt } from './views_support.mjs';
 
 
 // Starts the fixture and resolves with its URL once it has printed it (it compiles the
@@ -125,6 +126,15 @@ test('the monitor plots a running plant, and the plant answers the UI', { timeou
 
   // Stop from the UI ends the fixture's run cleanly.
   await page.click('#btn-stop');
+  // The page says how the run ended, in the words the run gives (the fixture's are the
+  // executive's), and its run controls are disabled.
+  await page.waitForFunction(() => document.querySelector('#run-state').textContent.startsWith('ended: stopped ('),
+    null, { timeout: 10_000 });
+  assert.match(await page.textContent('#run-state'), /^ended: stopped \(stopped from the monitor\)/);
+  for (const id of ['#btn-pause', '#btn-resume', '#btn-step', '#btn-stop', '#btn-set']) {
+    assert.equal(await page.isDisabled(id), true, `${id} still enabled after the end`);
+  }
+  await screenshotsAt(page, 'monitor', 'ended');
   const code = await Promise.race([fixture.exited, new Promise((r) => setTimeout(() => r('timeout'), 20_000))]);
   assert.equal(code, 0, fixture.output());
   assert.match(fixture.output(), /fixture: stopped/);

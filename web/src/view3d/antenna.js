@@ -16,9 +16,11 @@ const angle = (values, key) => (values[key] ? radians(values[key].value, values[
 
 // A bearing in the plant's frame (from east towards north) as a scene direction.
 const ground = (az, r, y = 0) => [r * Math.sin(az), y, r * Math.cos(az)];
-// Degrees for a label: an azimuth in [0, 360), an elevation as it is.
+// An angle in (-pi, pi]: the plant's azimuth runs on past a turn (its cable wraps).
+const wrapped = (rad) => Math.atan2(Math.sin(rad), Math.cos(rad));
+// Degrees for a label: an azimuth within a half turn of east, an elevation as it is.
 export const degrees = (rad) => (rad * 180) / Math.PI;
-export const azimuthText = (rad) => `${(((degrees(rad) % 360) + 360) % 360).toFixed(1)}°`;
+export const azimuthText = (rad) => `${degrees(wrapped(rad)).toFixed(1)}°`;
 export const elevationText = (rad) => `${degrees(rad).toFixed(1)}°`;
 
 function dish(THREE) {
@@ -140,7 +142,10 @@ export const antenna = {
     // The azimuth on the ground from east, the elevation in the dish's vertical plane
     // from the horizon, each with its label at the arc's end.
     const azimuthArc = arcLine(THREE, 0x6a3d9a, context.lineWidth);
-    scene.add(azimuthArc);
+    const zeroRay = arcLine(THREE, 0x8894a0, context.lineWidth / 2); // the azimuth's zero: east
+    zeroRay.set([ground(0, 0, 0.03), ground(0, 3.6, 0.03)]);
+    const azimuthRay = arcLine(THREE, 0x6a3d9a, context.lineWidth / 2);
+    scene.add(azimuthArc, zeroRay, azimuthRay);
     const azimuthLabel = label('azimuth', 'azimuth');
     scene.add(azimuthLabel);
     const elevationArc = arcLine(THREE, 0x6a3d9a, context.lineWidth);
@@ -156,12 +161,13 @@ export const antenna = {
         const az = angle(values, 'azimuth'), el = angle(values, 'elevation');
         turntable.rotation.y = az;
         tilt.rotation.x = -el;
-        azimuthArc.set(arcPoints(az, (a) => ground(a, 2.4, 0.03)));
-        azimuthLabel.position.set(...ground(az, 2.75, 0.1));
+        azimuthArc.set(arcPoints(wrapped(az), (a) => ground(a, 1.8, 0.03)));
+        azimuthRay.set([ground(az, 0, 0.03), ground(az, 3.6, 0.03)]);
+        azimuthLabel.position.set(...ground(az, 3.0, 0.1));
         azimuthLabel.element.textContent = `azimuth ${azimuthText(az)} from east`;
         // Beside the right arm of the fork, in the plane the dish tilts in.
         const pivot = tilt.position.y;
-        elevationArc.set(arcPoints(el, (a) => [0.95, pivot + 1.7 * Math.sin(a), 1.7 * Math.cos(a)]));
+        elevationArc.set(arcPoints(wrapped(el), (a) => [0.95, pivot + 1.7 * Math.sin(a), 1.7 * Math.cos(a)]));
         elevationLabel.position.set(0.95, pivot + 1.95 * Math.sin(el), 1.95 * Math.cos(el));
         elevationLabel.element.textContent = `elevation ${elevationText(el)}`;
 
@@ -178,7 +184,7 @@ export const antenna = {
         wind.arrow.setLength(Math.min(3, 0.3 + 0.1 * Math.abs(value(values, 'windSpeed'))), 0.3, 0.18);
       },
       resize(width, height) {
-        for (const line of [azimuthArc, elevationArc]) line.material.resolution.set(width, height);
+        for (const line of [azimuthArc, zeroRay, azimuthRay, elevationArc]) line.material.resolution.set(width, height);
       },
       // For scripts: the compass marks' and the dish's directions in the scene.
       inspect() {
