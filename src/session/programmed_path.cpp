@@ -28,7 +28,8 @@ monitor::ProgrammedPath programmed_path(const scenario::ScenarioSpec& spec) {
     scale[a] = b.scale;
   }
   if (path.file.empty()) return path;
-  const auto program = model::trajectory::read_gcode_file(std::filesystem::path(spec.folder) / path.file);
+  const auto program =
+      model::trajectory::read_gcode_file(std::filesystem::path(spec.folder) / path.file);
   path.chord_error_m = programmed_path_chord_error_m;
   for (const auto& p : model::trajectory::path_points(program, path.chord_error_m)) {
     path.points.push_back({scale[0] * p.x_m, scale[1] * p.y_m, scale[2] * p.z_m});

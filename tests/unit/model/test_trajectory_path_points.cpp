@@ -25,7 +25,9 @@ const char* program_text =
     "G2 X30 Y15 I-10 J0 F1200\n"
     "G0 X0 Y0 Z0\n";
 
-bool same(const Point& a, const Point& b) { return a.x_m == b.x_m && a.y_m == b.y_m && a.z_m == b.z_m; }
+bool same(const Point& a, const Point& b) {
+  return a.x_m == b.x_m && a.y_m == b.y_m && a.z_m == b.z_m;
+}
 
 // Index of the point equal to p at or after `from`, or npos.
 std::size_t find_from(const std::vector<Point>& points, const Point& p, std::size_t from) {
@@ -68,9 +70,11 @@ TEST(PathPoints, ArcChordsStayWithinTheErrorOfTheCircle) {
     const double r = std::hypot(start.x_m - cx, start.y_m - cy);
     EXPECT_NEAR(r, 0.010, 1e-12);
     const std::size_t n = last - first;
-    // Equal chords of angle 2 pi / n, the fewest that keep the sagitta r (1 - cos(pi / n)) within the error.
+    // Equal chords of angle 2 pi / n, the fewest that keep the sagitta r (1 - cos(pi / n)) within
+    // the error.
     EXPECT_LE(r * (1.0 - std::cos(std::numbers::pi / static_cast<double>(n))), error);
-    EXPECT_GT(r * (1.0 - std::cos(std::numbers::pi / static_cast<double>(n - 1))), error) << "no more chords than needed";
+    EXPECT_GT(r * (1.0 - std::cos(std::numbers::pi / static_cast<double>(n - 1))), error)
+        << "no more chords than needed";
     for (std::size_t i = first; i <= last; ++i) {
       EXPECT_NEAR(std::hypot(points[i].x_m - cx, points[i].y_m - cy), r, 1e-15) << "on the circle";
       EXPECT_EQ(points[i].z_m, start.z_m);

@@ -75,7 +75,9 @@ TEST(MonitorStatus, StoppingSendsTheLastFramesAndTheFinalStatus) {
   m.status.running = true;
   monitor_test::StreamClient client(m.port());
   ASSERT_TRUE(client.ok());
-  const auto is = [](const char* name) { return [name](const monitor_test::SseEvent& e) { return e.event == name; }; };
+  const auto is = [](const char* name) {
+    return [name](const monitor_test::SseEvent& e) { return e.event == name; };
+  };
   ASSERT_TRUE(client.next(is("history")));
   ASSERT_TRUE(client.next(is("status")));
   const double last[] = {2.5, 7.0, 30.0, -1.0, 0.008, 66.8};

@@ -38,8 +38,7 @@ cadmus::scenario::ScenarioSpec cnc_spec() {
   force.variable.name = "fcut_x";
   force.kind = cadmus::scenario::SourceKind::float32_file;
   force.file = "forces/heavy_Fx.dat";
-  spec.disturbances = {force,
-                       gcode("vref_x", "x", "velocity", "sample_part.ngc"),
+  spec.disturbances = {force, gcode("vref_x", "x", "velocity", "sample_part.ngc"),
                        gcode("x_ref", "x", "position", "sample_part.ngc"),
                        gcode("y_ref", "y", "position", "sample_part.ngc"),
                        gcode("z_ref", "z", "position", "sample_part.ngc")};
@@ -54,7 +53,8 @@ TEST(ProgrammedPath, IsTheProgramTheReferencesName) {
   EXPECT_EQ(path.variables[2], "z_ref");
   EXPECT_EQ(path.chord_error_m, cadmus::programmed_path_chord_error_m);
   namespace t = cadmus::model::trajectory;
-  const auto expected = t::path_points(t::read_gcode_file(cnc_folder / "sample_part.ngc"), path.chord_error_m);
+  const auto expected =
+      t::path_points(t::read_gcode_file(cnc_folder / "sample_part.ngc"), path.chord_error_m);
   ASSERT_EQ(path.points.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     EXPECT_EQ(path.points[i][0], expected[i].x_m) << i;
@@ -63,7 +63,8 @@ TEST(ProgrammedPath, IsTheProgramTheReferencesName) {
   }
   // The contour's corner at (40, 5) mm and the cut's depth, -1 mm, are on it.
   bool corner = false;
-  for (const auto& p : path.points) corner = corner || (std::abs(p[0] - 0.040) < 1e-12 && std::abs(p[1] - 0.005) < 1e-12);
+  for (const auto& p : path.points)
+    corner = corner || (std::abs(p[0] - 0.040) < 1e-12 && std::abs(p[1] - 0.005) < 1e-12);
   EXPECT_TRUE(corner);
 }
 
@@ -94,7 +95,8 @@ TEST(ProgrammedPath, AnAxisOnAnotherProgramNamesNoVariable) {
   std::ofstream(folder / "b.ngc") << "G1 Y10 F600\n";
   cadmus::scenario::ScenarioSpec spec;
   spec.folder = folder.string();
-  spec.disturbances = {gcode("x_ref", "x", "position", "a.ngc"), gcode("y_ref", "y", "position", "b.ngc")};
+  spec.disturbances = {gcode("x_ref", "x", "position", "a.ngc"),
+                       gcode("y_ref", "y", "position", "b.ngc")};
   const auto path = cadmus::programmed_path(spec);
   EXPECT_EQ(path.file, "a.ngc");
   EXPECT_EQ(path.variables[0], "x_ref");
@@ -127,7 +129,8 @@ TEST(MonitorLayout, ServesTheProgrammedPath) {
   ASSERT_EQ(p["points"].size(), o.programmed_path.points.size());
   for (std::size_t i = 0; i < o.programmed_path.points.size(); ++i) {
     for (std::size_t a = 0; a < 3; ++a) {
-      EXPECT_EQ(p["points"][i][a].get<double>(), o.programmed_path.points[i][a]) << "exact through JSON";
+      EXPECT_EQ(p["points"][i][a].get<double>(), o.programmed_path.points[i][a])
+          << "exact through JSON";
     }
   }
 }
