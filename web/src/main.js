@@ -29,7 +29,7 @@ function endReason(s) {
 function showRunState(s, connected) {
   const pill = $('run-state');
   let text = 'waiting for the first step';
-  if (s?.ended) text = `ended: ${s.status}${endReason(s)}${connected ? '' : '; the monitor has closed, the last values stay'}`;
+  if (s?.ended) text = `ended: ${s.status}${endReason(s)}${connected ? '' : '; the monitor has closed'}`;
   else if (!connected) text = 'disconnected';
   else if (s?.paused) text = 'paused';
   else if (s?.running) text = 'running';
