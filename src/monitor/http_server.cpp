@@ -210,6 +210,10 @@ void HttpServer::Impl::loop() {
       // Out of memory in a reply or a frame: the run goes on; so does the server, next round.
     }
   }
+  try {
+    if (tick) tick(monotonic_ns(), true);
+  } catch (const std::exception&) {
+  }
   connections.clear();
   listener = UniqueFd();  // refuse new connections at once, rather than queue them unanswered
 }
@@ -237,7 +241,7 @@ void HttpServer::Impl::poll_once() {
     }
     if (fds[1].revents & POLLIN) accept_all(now);
   }
-  if (tick) tick(now);
+  if (tick) tick(now, false);
   expire(now);
   std::erase_if(connections, [](const auto& c) { return c->dead; });
 }

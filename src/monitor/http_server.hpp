@@ -35,8 +35,10 @@ class HttpServer {
   // turned the connection into a stream (start_stream).
   using ApiHandler =
       std::function<std::optional<HttpResponse>(HttpConnection&, const HttpRequest&, std::int64_t now)>;
-  // Called on the server's thread after every round of the poll loop.
-  using Tick = std::function<void(std::int64_t now)>;
+  // Called on the server's thread after every round of the poll loop, and once more
+  // with `last` set when the server stops, before the connections close: what it sends
+  // then (written once, without waiting) is the streams' last word.
+  using Tick = std::function<void(std::int64_t now, bool last)>;
 
   // Throws cadmus::Error (invalid_argument) naming the address, port or token when the
   // socket cannot be bound or an option is out of range.

@@ -90,10 +90,16 @@ struct MonitorServer::Impl {
         server(
             transport_options(options),
             [this](HttpConnection& c, const HttpRequest& r, std::int64_t now) { return api(c, r, now); },
-            [this](std::int64_t now) { pump(now); }) {
+            [this](std::int64_t now, bool last) {
+              // The run's last word: the frames and events left in the sink and the final
+              // status (how the run ended), so that a page learns the end even from a
+              // monitor that does not linger after it.
+              if (last) next_status_ns = 0;
+              pump(now);
+            }) {
     history_frames = static_cast<std::size_t>(history_s * options.stream_rate_hz);
     layout_text = layout_json(layout, variables, options.sensors, options.stream_rate_hz,
-                              options.default_plots, options.view);
+                              options.default_plots, options.view, options.programmed_path);
   }
 
   std::optional<HttpResponse> api(HttpConnection& c, const HttpRequest& request, std::int64_t now);
