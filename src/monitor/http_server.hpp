@@ -29,6 +29,20 @@ struct HttpServerOptions {
   int poll_timeout_ms = 100;               // how often tick() runs when nothing happens
 };
 
+// The access fields the live and the replay options share (bind address, port, token,
+// UI folder), with the loop's period.
+template <class Options>
+HttpServerOptions http_options(const Options& o, int poll_timeout_ms) {
+  HttpServerOptions t;
+  t.bind_address = o.bind_address;
+  t.port = o.port;
+  t.token = o.token;
+  t.require_token = o.require_token;
+  t.web_root = o.web_root;
+  t.poll_timeout_ms = poll_timeout_ms;
+  return t;
+}
+
 class HttpServer {
  public:
   // Answers a request to /api/... that passed the access check; nullopt once it has

@@ -42,15 +42,8 @@ void check_options(const MonitorOptions& o) {
 }
 
 HttpServerOptions transport_options(const MonitorOptions& o) {
-  HttpServerOptions t;
-  t.bind_address = o.bind_address;
-  t.port = o.port;
-  t.token = o.token;
-  t.require_token = o.require_token;
-  t.web_root = o.web_root;
   // Twice per stream period, so a frame waits at most half a period in the ring.
-  t.poll_timeout_ms = std::max(1, static_cast<int>(500.0 / o.stream_rate_hz));
-  return t;
+  return http_options(o, std::max(1, static_cast<int>(500.0 / o.stream_rate_hz)));
 }
 
 }  // namespace

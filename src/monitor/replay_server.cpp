@@ -66,14 +66,7 @@ struct ReplayServer::Impl {
   }
 
   static HttpServerOptions transport(const ReplayOptions& o) {
-    HttpServerOptions t;
-    t.bind_address = o.bind_address;
-    t.port = o.port;
-    t.token = o.token;
-    t.require_token = o.require_token;
-    t.web_root = o.web_root;
-    t.poll_timeout_ms = 500;  // nothing to pump: the loop only expires idle connections
-    return t;
+    return http_options(o, 500);  // nothing to pump: the loop only expires idle connections
   }
 
   HttpResponse api(const HttpRequest& request) const;

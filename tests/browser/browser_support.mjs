@@ -89,3 +89,32 @@ export async function openMonitor(t, run) {
   await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
   return { page, problems };
 }
+
+// The fixture (monitor_fixture.cpp): the spindle stepped in real time with a monitor
+// naming the antenna view (so the 3D panel is open beside the plots). Resolves `url` once
+// it has printed it (it compiles the plant first, which takes a while on a cold cache).
+export function startFixture(seconds) {
+  const child = spawn(setting('CADMUS_FIXTURE'),
+    [setting('CADMUS_PLANT_YAML'), setting('CADMUS_PLANT_CACHE'), setting('CADMUS_WEB_ROOT'), String(seconds)],
+    { stdio: ['ignore', 'pipe', 'pipe'] });
+  let output = '';
+  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
+  const url = new Promise((resolve, reject) => {
+    const timer = setTimeout(() => reject(new Error(`no URL from the fixture in 150 s:\n${output}`)), 150_000);
+    const take = (chunk) => {
+      output += chunk;
+      const m = output.match(/monitor: (http:\/\/\S+)/);
+      if (m) {
+        clearTimeout(timer);
+        resolve(m[1]);
+      }
+    };
+    child.stdout.on('data', take);
+    child.stderr.on('data', take);
+    exited.then((code) => {
+      clearTimeout(timer);
+      reject(new Error(`the fixture exited (${code}) before its URL:\n${output}`));
+    });
+  });
+  return { child, url, exited, output: () => output };
+}

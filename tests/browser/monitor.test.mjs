@@ -5,38 +5,12 @@
 // resumes, saves a screenshot, and stops the run from the UI. Every wait is bounded.
 // Run by ctest (tests/integration/monitor.cmake), which sets the CADMUS_* variables.
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { openMonitor, setting } from './browser_support.mjs';
+import { openMonitor, setting, startFixture } from './browser_support.mjs';
 import { screenshotsAt } from './views_support.mjs';
 
-
-// Starts the fixture and resolves with its URL once it has printed it (it compiles the
-// plant first, which takes a while on a cold cache).
-function startFixture(seconds) {
-  const child = spawn(setting('CADMUS_FIXTURE'),
-    [setting('CADMUS_PLANT_YAML'), setting('CADMUS_PLANT_CACHE'), setting('CADMUS_WEB_ROOT'), String(seconds)],
-    { stdio: ['ignore', 'pipe', 'pipe'] });
-  let output = '';
-  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
-  const url = new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`no URL from the fixture in 150 s:\n${output}`)), 150_000);
-    const take = (chunk) => {
-      output += chunk;
-      const m = output.match(/monitor: (http:\/\/\S+)/);
-      if (m) {
-        clearTimeout(timer);
-        resolve(m[1]);
-      }
-    };
-    child.stdout.on('data', take);
-    child.stderr.on('data', take);
-    exited.then((code) => reject(new Error(`the fixture exited (${code}) before its URL:\n${output}`)));
-  });
-  return { child, url, exited, output: () => output };
-}
 
 test('the monitor plots a running plant, and the plant answers the UI', { timeout: 280_000 }, async (t) => {
   const fixture = startFixture(150);

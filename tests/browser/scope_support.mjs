@@ -1,11 +1,12 @@
 // What the scope and layout browser tests share: the real-time spindle fixture
 // (monitor_fixture.cpp), the two window sizes every test looks at, screenshots named
 // <test>-<view>-<width>x<height>.png, and small readers of the page's geometry.
-import { spawn } from 'node:child_process';
 import { mkdirSync } from 'node:fs';
 import path from 'node:path';
 
-import { setting } from './browser_support.mjs';
+import { setting, startFixture } from './browser_support.mjs';
+
+export { startFixture };
 
 export const sizes = [{ width: 1280, height: 720 }, { width: 1920, height: 1080 }];
 
@@ -17,34 +18,6 @@ export function screenshotDir() {
 
 export function screenshotPath(test, view, size) {
   return path.join(screenshotDir(), `${test}-${view}-${size.width}x${size.height}.png`);
-}
-
-// The fixture: the spindle stepped in real time with a monitor naming the antenna view
-// (so the 3D panel is open beside the plots). Resolves `url` once it has printed it.
-export function startFixture(seconds) {
-  const child = spawn(setting('CADMUS_FIXTURE'),
-    [setting('CADMUS_PLANT_YAML'), setting('CADMUS_PLANT_CACHE'), setting('CADMUS_WEB_ROOT'), String(seconds)],
-    { stdio: ['ignore', 'pipe', 'pipe'] });
-  let output = '';
-  const exited = new Promise((resolve) => child.on('exit', (code) => resolve(code)));
-  const url = new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new Error(`no URL from the fixture in 150 s:\n${output}`)), 150_000);
-    const take = (chunk) => {
-      output += chunk;
-      const m = output.match(/monitor: (http:\/\/\S+)/);
-      if (m) {
-        clearTimeout(timer);
-        resolve(m[1]);
-      }
-    };
-    child.stdout.on('data', take);
-    child.stderr.on('data', take);
-    exited.then((code) => {
-      clearTimeout(timer);
-      reject(new Error(`the fixture exited (${code}) before its URL:\n${output}`));
-    });
-  });
-  return { child, url, exited, output: () => output };
 }
 
 // Two animation frames: the plots have been resized and drawn after a change.
