@@ -169,8 +169,10 @@ async function exercise(page, log, names, at) {
   const again = await settled(page);
   assert.deepEqual(again.range, whole.span);
 
-  // Play at 10x for a while: the cursor moves on, the values follow it.
-  await page.selectOption('#replay-speed', '10');
+  // Play for a while: the cursor moves on, the values follow it. At 10x for a long run;
+  // at 1x for a short one, so that the cursor cannot reach the end (where play stops by
+  // itself) before the test, on a loaded machine, clicks Pause.
+  await page.selectOption('#replay-speed', last - first > 60 ? '10' : '1');
   await scrub(page, first + 0.1 * (last - first));
   const before = (await replayState(page)).cursor;
   await page.click('#replay-play');
