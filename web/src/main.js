@@ -37,7 +37,10 @@ function showRunState(s, connected) {
   else if (s?.running) text = 'running';
   pill.textContent = text;
   pill.title = s?.ended && s.reason ? `run ${s.status}: ${s.reason}` : '';
-  pill.className = `pill ${text.split(':')[0].replace(/ .*/, '')}`;
+  // A run that finished or was stopped ended as asked: green; any other end (failed,
+  // stalled) red.
+  const asked = s?.ended && (s.status === 'finished' || s.status === 'stopped');
+  pill.className = `pill ${text.split(':')[0].replace(/ .*/, '')}${asked ? ' as-asked' : ''}`;
 }
 
 async function start() {
