@@ -6,6 +6,7 @@
 // rule and refusals the live monitor has.
 #include <gtest/gtest.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -33,7 +34,18 @@ using cadmus::record::LogReader;
 using monitor_test::http;
 using nlohmann::json;
 
-const fs::path scratch = fs::path(CADMUS_BINARY_DIR) / "tests" / "monitor_replay";
+// A folder of this process's own: ctest runs each test in its own process, two at a
+// time, and each records the run below (a shared file would be read while another
+// process rewrites it). Removed when the process ends.
+struct Scratch {
+  fs::path path = fs::path(CADMUS_BINARY_DIR) / "tests" / "monitor_replay" / std::to_string(::getpid());
+  ~Scratch() {
+    std::error_code ignored;
+    fs::remove_all(path, ignored);
+  }
+};
+const Scratch scratch_folder;
+const fs::path& scratch = scratch_folder.path;
 
 // A 20 s offline spindle run at 1 ms, every step recorded (20001 records, about five
 // chunks of 256 KiB), one scenario event at 0.5 s; its
