@@ -123,6 +123,30 @@ async function settled(page) {
   return replayState(page);
 }
 
+// The replay bar, the plots and the 3D view side by side or stacked, none over another,
+// the plots at least 40 % of the main column wide, the 3D view (when the layout has one)
+// starting inside the window.
+async function expectLaidOut(page, where) {
+  const g = await page.evaluate(() => {
+    const box = (selector) => {
+      const e = document.querySelector(selector);
+      if (!e || e.hidden || e.offsetParent === null) return null;
+      const r = e.getBoundingClientRect();
+      return { left: r.left, right: r.right, top: r.top, bottom: r.bottom, width: r.width };
+    };
+    return { bar: box('#replay-bar'), plots: box('#plots'), view: box('#view3d-panel'), main: box('#main'),
+      height: window.innerHeight };
+  });
+  const overlap = (a, b) => Math.min(a.right, b.right) - Math.max(a.left, b.left) > 0.5
+    && Math.min(a.bottom, b.bottom) - Math.max(a.top, b.top) > 0.5;
+  assert.ok(!overlap(g.bar, g.plots), `${where}: the replay bar overlaps the plots`);
+  assert.ok(g.plots.width >= 0.4 * g.main.width, `${where}: plots ${g.plots.width} px wide in a ${g.main.width} px column`);
+  if (g.view) {
+    assert.ok(!overlap(g.bar, g.view) && !overlap(g.plots, g.view), `${where}: the 3D view overlaps the bar or the plots`);
+    assert.ok(g.view.top < g.height, `${where}: the 3D view starts below the window (${g.view.top} px)`);
+  }
+}
+
 async function screenshots(page, name) {
   const dir = path.join(setting('CADMUS_BROWSER_OUT'), 'screenshots');
   mkdirSync(dir, { recursive: true });
@@ -130,6 +154,7 @@ async function screenshots(page, name) {
     await page.setViewportSize({ width, height });
     await page.waitForTimeout(400); // the plots and the 3D view follow the resize
     await page.screenshot({ path: path.join(dir, `replay-${name}-${width}x${height}.png`) });
+    await expectLaidOut(page, `${name} at ${width}x${height}`);
   }
   await page.setViewportSize({ width: 1280, height: 720 });
 }
