@@ -123,6 +123,30 @@ async function settled(page) {
   return replayState(page);
 }
 
+// With no plot hovered, each legend shows the point of its plot at or before the cursor
+// (the frame the plot draws there, a bucket's last value in a zoomed-out view): its time
+// no later than the cursor and the next frame's later, and the values that frame holds.
+async function expectLegendsAtCursor(page, at) {
+  await page.mouse.move(1, 1);
+  const legends = await page.evaluate(() => window.cadmusMonitor.plots.plots.map((p) => {
+    const time = p.uplot.data[0];
+    const shown = p.legend.element.querySelector('.legend-time').textContent;
+    const t = Number(shown.match(/t = (\S+) s/)?.[1]);
+    const i = time.findIndex((x) => Math.abs(x - t) < 5e-4);
+    return { shown, t, next: time[i + 1], values: p.entries.map((e) => [
+      p.uplot.data[e.series][i], p.legend.element.querySelector(`[data-column="${e.name}"] .legend-value`).textContent]) };
+  }));
+  assert.ok(legends.length > 0, 'plots with legends');
+  for (const l of legends) {
+    assert.ok(l.shown.startsWith('at the cursor, t = '), `legend: ${l.shown}`);
+    assert.ok(l.t <= at + 5e-4 && !(l.next <= at), `legend at ${l.t} s, next frame ${l.next} s, cursor ${at} s`);
+    for (const [value, text] of l.values) {
+      if (value == null) continue;
+      assert.ok(Math.abs(Number(text) - value) <= 1e-3 * Math.max(1e-12, Math.abs(value)) + 1e-15, `legend ${text} for ${value}`);
+    }
+  }
+}
+
 // The replay bar, the plots and the 3D view side by side or stacked, none over another,
 // the plots at least 40 % of the main column wide, the 3D view (when the layout has one)
 // starting inside the window.
@@ -172,6 +196,7 @@ async function exercise(page, log, names, at) {
 
   await scrub(page, at);
   await expectValuesAt(page, log, names);
+  await expectLegendsAtCursor(page, at);
   // The arrow keys: one record on, then back.
   const here = (await replayState(page)).record.index;
   await page.locator('.plot').first().locator('.u-over').hover();

@@ -36,6 +36,9 @@ export class PlotPanel {
     this.drawnVersion = -1;
     this.cursors = null; // set by the scope
     this.overlays = []; // (uplot, plot) => void: what the scope draws over the plots
+    // The time the legends show while no plot is hovered (a replay's cursor); null: the
+    // newest point.
+    this.restTime = null;
     this.onRebuild = [];
     // The main column and the 3D panel beside the plots give the room: watch them, not the
     // plots' own box, whose height follows the plots.
@@ -137,8 +140,8 @@ export class PlotPanel {
       },
       hooks: {
         setSelect: [(u) => this.selected(u)],
-        setCursor: [(u) => plot.legend.show(u, u.cursor.idx)],
-        setData: [(u) => (u.cursor.idx == null ? plot.legend.show(u, null) : null)],
+        setCursor: [(u) => plot.legend.show(u, u.cursor.idx, this.restTime?.())],
+        setData: [(u) => (u.cursor.idx == null ? plot.legend.show(u, null, this.restTime?.()) : null)],
         draw: [(u) => {
           for (const f of this.overlays) f(u, plot);
           this.cursors?.draw(u);
@@ -294,6 +297,11 @@ export class PlotPanel {
     } else {
       this.applyRange();
     }
+  }
+
+  // The legends again, where they rest (after restTime moved).
+  showLegends() {
+    for (const p of this.plots) if (p.uplot.cursor.idx == null) p.legend.show(p.uplot, null, this.restTime?.());
   }
 
   // The number of points plot k holds: what a test or a curious user can read.

@@ -45,6 +45,7 @@ export class Replay {
     layout.replay.events.forEach((e) => events.add(e));
     // Double-click and the "Whole run" button show the whole run; there is nothing live.
     plots.live = () => this.showAll();
+    plots.restTime = () => this.cursor; // the legends show the values at the cursor
     this.showAll();
     this.loadStatus();
     this.seek(this.cursor);
@@ -182,6 +183,7 @@ export class Replay {
     this.cursor = Math.min(this.span[1], Math.max(this.span[0], t));
     $('replay-slider').value = String(this.cursor);
     this.redraw();
+    this.plots.showLegends();
     if (this.recordLoading) {
       this.recordPending = true;
       return;

@@ -11,6 +11,18 @@ function fit(ctx, text, width) {
   return `${text.slice(0, n)}…`;
 }
 
+// The index of the last time at or before t (the first when t is before them all).
+function atOrBefore(time, t) {
+  let lo = 0;
+  let hi = time.length - 1;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (time[mid] <= t) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}
+
 export class Legend {
   // entries: [{ name, unit, color, series }], series being the uPlot series index.
   constructor(element, entries) {
@@ -41,17 +53,23 @@ export class Legend {
     this.lines = { time: '', values: entries.map(() => '') };
   }
 
-  // idx: the hovered data index, or null for the last point.
-  show(u, idx) {
+  // idx: the hovered data index, or null when no plot is hovered: then the point at or
+  // before `restAt` (a replay's cursor time), or without one the last point.
+  show(u, idx, restAt = null) {
     const time = u.data[0];
     if (!time || !time.length) return this.set('no data yet', this.entries.map(() => '–'));
     const hovering = idx != null && idx < time.length;
-    const i = hovering ? idx : time.length - 1;
+    let i = hovering ? idx : time.length - 1;
+    let label = hovering ? 'at' : 'last,';
+    if (!hovering && restAt != null) {
+      i = atOrBefore(time, restAt);
+      label = 'at the cursor,';
+    }
     const values = this.entries.map((e) => {
       const v = u.data[e.series]?.[i];
       return v == null ? '–' : formatValue(v);
     });
-    this.set(`${hovering ? 'at' : 'last,'} t = ${time[i].toFixed(3)} s`, values);
+    this.set(`${label} t = ${time[i].toFixed(3)} s`, values);
     this.element.classList.toggle('hovering', hovering);
   }
 
