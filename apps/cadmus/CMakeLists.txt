@@ -6,6 +6,7 @@ add_executable(cadmus main.cpp demo_spindle.cpp generate_cutting_forces.cpp
   grade_command.cpp
   campaign_command.cpp
   view_command.cpp
+  stop_signal.cpp
   run_summary.cpp
   progress_line.cpp)
 # The command line compiles against the public headers only (the session and campaign layers').

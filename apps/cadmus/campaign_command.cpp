@@ -1,10 +1,8 @@
 #include "campaign_command.hpp"
 
 #include <fmt/core.h>
-#include <signal.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -12,23 +10,12 @@
 #include "cadmus/campaign/backends.hpp"
 #include "cadmus/error.hpp"
 #include "run_summary.hpp"
+#include "stop_signal.hpp"
 
 namespace cadmus::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> stop_requested{false};
-extern "C" void on_stop_signal(int) { stop_requested.store(true); }
-
-void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  signal(SIGPIPE, SIG_IGN);
-}
 
 // This program, for the workers: /proc/self/exe survives a relative argv[0]
 // and a changed folder.
@@ -73,7 +60,7 @@ int finish(const campaign::Campaign& c, const std::vector<campaign::RunPlan>& pl
 }
 
 int local(const CampaignOptions& o, const campaign::Campaign& c, const std::vector<campaign::RunPlan>& plans) {
-  install_stop_handlers();
+  auto& stop_requested = stop_on_signals();
   const auto pending = campaign::pending_runs(c, plans);
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   fmt::print("campaign {}: {} runs, {} to do ({} already complete), {} at a time\n", c.file.string(), plans.size(),
@@ -129,7 +116,7 @@ int campaign_command(const CampaignOptions& o) {
 }
 
 int campaign_run_command(const CampaignRunOptions& o) {
-  install_stop_handlers();  // first: an interruption while reading still ends cleanly
+  auto& stop_requested = stop_on_signals();  // first: an interruption while reading still ends cleanly
   const auto c = campaign::read_campaign(o.file, false);
   const auto plans = campaign::plan_runs(c);
   if (o.run > 0) {

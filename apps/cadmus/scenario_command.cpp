@@ -1,10 +1,8 @@
 #include "scenario_command.hpp"
 
 #include <fmt/core.h>
-#include <signal.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,23 +11,12 @@
 #include "cadmus/session.hpp"
 #include "progress_line.hpp"
 #include "run_summary.hpp"
+#include "stop_signal.hpp"
 
 namespace cadmus::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> interrupted{false};
-extern "C" void on_signal(int) { interrupted.store(true); }
-
-void install_signal_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  signal(SIGPIPE, SIG_IGN);
-}
 
 void write_file(const std::string& path, const std::string& text, const std::string& what) {
   std::ofstream out(path);
@@ -48,7 +35,7 @@ SessionOptions session_options(const ScenarioRunOptions& o) {
   if (o.pace >= 0.0) s.pace = o.pace;
   if (!o.clock.empty()) s.clock = o.clock;
   s.controller = o.controller;
-  s.interrupt = &interrupted;
+  s.interrupt = &stop_flag();
   s.on_linger = [](double seconds, const std::string& url) {
     fmt::print("monitor: serving the ended run for {} s more at {}\n", seconds, url);
     std::fflush(stdout);
@@ -80,7 +67,7 @@ int run_scenario_command(const ScenarioRunOptions& options) {
     fmt::print("{}: ok (plant '{}')\n", options.file, session.plant().name());
     return 0;
   }
-  install_signal_handlers();
+  stop_on_signals();
   session.start();
   announce(session, options);
   {

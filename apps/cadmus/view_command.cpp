@@ -1,33 +1,20 @@
 #include "view_command.hpp"
 
 #include <fmt/core.h>
-#include <signal.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <cstdio>
 #include <filesystem>
 
 #include "cadmus/error.hpp"
 #include "cadmus/monitor/replay_server.hpp"
+#include "stop_signal.hpp"
 
 namespace cadmus::app {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::atomic<bool> stop_requested{false};
-extern "C" void on_view_signal(int) { stop_requested.store(true); }
-
-void install_signal_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_view_signal;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-  signal(SIGPIPE, SIG_IGN);
-}
 
 // The page's plots and 3D view from --scenario, else from the scenario the log names
 // when it can still be read; without either the page chooses, as for a new plant.
@@ -67,7 +54,7 @@ CLI::App* add_view_subcommand(CLI::App& app, ViewOptions& o) {
 }
 
 int view_command(const ViewOptions& o) {
-  install_signal_handlers();  // first: an interruption while reading still ends cleanly
+  const auto& stop_requested = stop_on_signals();  // first: an interruption while reading still ends cleanly
   if (!fs::is_regular_file(o.log)) {
     throw Error(ErrorCode::file_not_found, o.log + ": no such recording");
   }
