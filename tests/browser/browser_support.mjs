@@ -70,8 +70,9 @@ export async function exitWithin(run, ms) {
 // Opens the monitor of `run` ({child, url}: startCadmus's, or a fixture's) in a fresh
 // headless Chromium, cleaned up (browser, profile, the run if still going) when test
 // `t` ends; confirmation dialogs are accepted. Resolves with the page and the list of
-// script errors it raises.
-export async function openMonitor(t, run) {
+// script errors it raises, once `ready` (a page function) holds: by default, frames
+// have arrived. `viewport`: the window size to open at, else Chromium's own.
+export async function openMonitor(t, run, { ready = () => window.cadmusMonitor?.frames > 5, viewport } = {}) {
   const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
   let context;
   t.after(async () => {
@@ -85,8 +86,9 @@ export async function openMonitor(t, run) {
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
   page.on('dialog', (d) => d.accept()); // "End the run now?"
+  if (viewport) await page.setViewportSize(viewport);
   await page.goto(url);
-  await page.waitForFunction(() => window.cadmusMonitor?.frames > 5, null, { timeout: 20_000 });
+  await page.waitForFunction(ready, null, { timeout: 20_000 });
   return { page, problems };
 }
 

@@ -13,7 +13,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { test } from 'node:test';
 
-import { exitWithin, launchChromium, setting, startCadmus } from './browser_support.mjs';
+import { exitWithin, openMonitor, setting, startCadmus } from './browser_support.mjs';
 
 const sizes = [[1280, 720], [1920, 1080]];
 
@@ -44,21 +44,10 @@ const sameTime = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(a));
 // `cadmus view` on the log, in `cwd`, and a Chromium page on it; both closed with `t`.
 async function openReplay(t, log, cwd, scratch) {
   const view = startCadmus(['view', log], cwd);
-  const profile = mkdtempSync(path.join(os.tmpdir(), 'cadmus-chromium-'));
-  let context;
-  t.after(async () => {
-    await context?.close().catch(() => {});
-    if (view.child.exitCode === null) view.child.kill('SIGKILL');
-    rmSync(profile, { recursive: true, force: true });
+  const { page, problems } = await openMonitor(t, view, {
+    ready: () => window.cadmusReplay?.data && window.cadmusReplay.record,
+    viewport: { width: 1280, height: 720 },
   });
-  const url = await view.url;
-  context = await launchChromium(profile);
-  const page = context.pages()[0] || (await context.newPage());
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.setViewportSize({ width: 1280, height: 720 });
-  await page.goto(url);
-  await page.waitForFunction(() => window.cadmusReplay?.data && window.cadmusReplay.record, null, { timeout: 20_000 });
   return { page, problems, view, scratch };
 }
 
